@@ -1,0 +1,13 @@
+# The measurement library (rdf, bond order, displacements, spectra) and its programs.
+file(GLOB GRANULAR_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(GRANULAR_ANALYSIS_SOURCES)
+  add_library(granular_analysis STATIC ${GRANULAR_ANALYSIS_SOURCES})
+  target_include_directories(granular_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(granular_analysis PUBLIC granular PkgConfig::FFTW PkgConfig::GSL)
+  foreach(app measure-gr measure-order spectra)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/${app}.cpp)
+      add_executable(${app} apps/${app}.cpp)
+      target_link_libraries(${app} PRIVATE granular_analysis)
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,78 @@
+#include "granular/analysis/rdf.hpp"
+
+#include "granular/analysis/slab_volume.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace granular::analysis {
+
+Rdf::Rdf(double radius, double r_star_max, int bins)
+    : radius_(radius), r_max_(r_star_max * radius), dr_(r_star_max * radius / bins),
+      pairs_(static_cast<std::size_t>(bins), 0.0), ideal_(static_cast<std::size_t>(bins), 0.0) {
+  if (!(radius > 0) || !(r_star_max > 0) || bins < 1)
+    throw std::invalid_argument("rdf: radius, r_star_max and bins must be positive");
+}
+
+void Rdf::add_frame(const Positions& x, const Box& box, double zlo, double zhi) {
+  const bool slab = !box.periodic[2];
+  for (int k = 0; k < 3; ++k)
+    if (box.periodic[k] && r_max_ > 0.5 * box.length[k])
+      throw std::invalid_argument("rdf: r_max = " + std::to_string(r_max_) +
+                                  " exceeds half the periodic side " + std::to_string(box.length[k]));
+  if (slab && !(zhi > zlo)) throw std::invalid_argument("rdf: slab needs zhi > zlo");
+  if (!box.periodic[0] || !box.periodic[1])
+    throw std::invalid_argument("rdf: x and y must be periodic");
+
+  const long n = x.rows();
+  if (n < 2) return;
+  const int bins = static_cast<int>(pairs_.size());
+  const double rmax2 = r_max_ * r_max_;
+
+  // Pair counts: each unordered pair once, credited to both centres.
+  for (long i = 0; i < n; ++i) {
+    const Eigen::Vector3d a = x.row(i).transpose();
+    for (long j = i + 1; j < n; ++j) {
+      const Eigen::Vector3d d = box.separation(a, x.row(j).transpose());
+      const double r2 = d.squaredNorm();
+      if (r2 >= rmax2) continue;
+      const int b = static_cast<int>(std::sqrt(r2) / dr_);
+      if (b < bins) pairs_[static_cast<std::size_t>(b)] += 2.0;
+    }
+  }
+
+  // Ideal-gas expectation: density of the other N - 1 grains times the shell volume.
+  const double volume = slab ? box.length[0] * box.length[1] * (zhi - zlo) : box.volume();
+  const double density = static_cast<double>(n - 1) / volume;
+  for (int b = 0; b < bins; ++b) {
+    const double r1 = b * dr_, r2 = (b + 1) * dr_;
+    double sum = 0.0;
+    if (slab) {
+      for (long i = 0; i < n; ++i) sum += shell_volume_in_slab(r1, r2, x(i, 2), zlo, zhi);
+    } else {
+      sum = static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * (r2 * r2 * r2 - r1 * r1 * r1);
+    }
+    ideal_[static_cast<std::size_t>(b)] += density * sum;
+  }
+  centres_ += n;
+  ++frames_;
+}
+
+RdfResult Rdf::result() const {
+  RdfResult out;
+  out.frames = frames_;
+  const std::size_t bins = pairs_.size();
+  out.r_star.resize(bins);
+  out.g.assign(bins, 0.0);
+  out.mean_count.assign(bins, 0.0);
+  for (std::size_t b = 0; b < bins; ++b) {
+    out.r_star[b] = (static_cast<double>(b) + 0.5) * dr_ / radius_;
+    if (ideal_[b] > 0) out.g[b] = pairs_[b] / ideal_[b];
+    if (centres_ > 0) out.mean_count[b] = pairs_[b] / static_cast<double>(centres_);
+  }
+  return out;
+}
+
+}  // namespace granular::analysis
