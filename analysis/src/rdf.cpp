@@ -3,6 +3,7 @@
 #include "granular/analysis/slab_volume.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -73,6 +74,22 @@ RdfResult Rdf::result() const {
     if (centres_ > 0) out.mean_count[b] = pairs_[b] / static_cast<double>(centres_);
   }
   return out;
+}
+
+double contact_value(const RdfResult& rdf, double contact, double width) {
+  double n = 0, su = 0, sv = 0, suu = 0, suv = 0;
+  for (std::size_t b = 0; b < rdf.r_star.size(); ++b) {
+    const double u = rdf.r_star[b] - contact;
+    if (u <= 0 || u > width) continue;
+    n += 1;
+    su += u;
+    sv += rdf.g[b];
+    suu += u * u;
+    suv += u * rdf.g[b];
+  }
+  const double det = n * suu - su * su;
+  if (n < 2 || det <= 0) return std::numeric_limits<double>::quiet_NaN();
+  return (sv * suu - su * suv) / det;  // the intercept at u = 0
 }
 
 }  // namespace granular::analysis

@@ -96,3 +96,13 @@ TEST(Rdf, RefusesShellsBeyondHalfThePeriodicSide) {
   std::mt19937_64 rng(3);
   EXPECT_THROW(rdf.add_frame(lat::uniform(10, box.length, rng), box), std::invalid_argument);
 }
+
+TEST(Rdf, ContactValueExtrapolatesTheFirstBins) {
+  RdfResult r;
+  for (int b = 0; b < 200; ++b) {
+    r.r_star.push_back(1.0 + 0.01 * (b + 0.5));
+    r.g.push_back(r.r_star.back() < 2.0 ? 0.0 : 3.0 - 2.0 * (r.r_star.back() - 2.0));
+  }
+  EXPECT_NEAR(contact_value(r), 3.0, 1e-12);
+  EXPECT_TRUE(std::isnan(contact_value(r, 2.0, 0.005)));
+}

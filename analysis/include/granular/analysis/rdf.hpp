@@ -37,4 +37,9 @@ class Rdf {
   long frames_ = 0;
 };
 
+// g at contact, g(sigma+), from a straight-line fit of g over the bins with
+// contact < r* <= contact + width, extrapolated to contact (r* = 2 for equal
+// spheres). NaN if fewer than two bins are in range.
+double contact_value(const RdfResult& rdf, double contact = 2.0, double width = 0.2);
+
 }  // namespace granular::analysis

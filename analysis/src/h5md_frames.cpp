@@ -1,0 +1,65 @@
+#include "granular/analysis/h5md_frames.hpp"
+
+#include "granular/error.hpp"
+
+#include <hdf5.h>
+
+#include <stdexcept>
+
+namespace granular::analysis {
+
+H5mdFrames::H5mdFrames(const h5::File& file, std::string element) : file_(file), element_(std::move(element)) {
+  const std::string value = element_ + "/value";
+  if (!file.exists(value) || !file.exists(element_ + "/time"))
+    throw InputError(file.path() + ": " + element_ + ": missing (expected an H5MD element with time and value)");
+  const h5::Dims dims = h5::shape(file, value);
+  if (dims.size() != 3 || dims[2] != 3)
+    throw InputError(file.path() + ": " + value + ": expected frames x N x 3");
+  time_ = h5::read<double>(file, element_ + "/time");
+  if (time_.size() != dims[0])
+    throw InputError(file.path() + ": " + element_ + "/time: " + std::to_string(time_.size()) +
+                     " times for " + std::to_string(dims[0]) + " frames");
+  particles_ = static_cast<long>(dims[1]);
+  dataset_ = H5Dopen2(file.id(), value.c_str(), H5P_DEFAULT);
+  if (dataset_ < 0) throw InputError(file.path() + ": cannot open " + value);
+  space_ = H5Dget_space(dataset_);
+}
+
+H5mdFrames::~H5mdFrames() {
+  if (space_ >= 0) H5Sclose(space_);
+  if (dataset_ >= 0) H5Dclose(dataset_);
+}
+
+void H5mdFrames::read_block(long frame, int component, double* out) const {
+  if (frame < 0 || frame >= frames()) throw std::out_of_range("h5md frames: frame out of range");
+  const hsize_t start[3] = {static_cast<hsize_t>(frame), 0, static_cast<hsize_t>(component < 0 ? 0 : component)};
+  const hsize_t count[3] = {1, static_cast<hsize_t>(particles_), static_cast<hsize_t>(component < 0 ? 3 : 1)};
+  H5Sselect_hyperslab(space_, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  const hid_t memory = H5Screate_simple(3, count, nullptr);
+  // HDF5 converts float or integer storage to double on the way in.
+  const herr_t status = H5Dread(dataset_, H5T_NATIVE_DOUBLE, memory, space_, H5P_DEFAULT, out);
+  H5Sclose(memory);
+  if (status < 0)
+    throw InputError(file_.path() + ": " + element_ + "/value: cannot read frame " + std::to_string(frame));
+}
+
+Positions H5mdFrames::read(long frame) const {
+  Positions x(particles_, 3);  // row-major N x 3: the file's layout
+  read_block(frame, -1, x.data());
+  return x;
+}
+
+Eigen::VectorXd H5mdFrames::read_component(long frame, int component) const {
+  Eigen::VectorXd v(particles_);
+  read_block(frame, component, v.data());
+  return v;
+}
+
+std::vector<long> H5mdFrames::within(double lo, double hi) const {
+  std::vector<long> out;
+  for (long k = 0; k < frames(); ++k)
+    if (time_[static_cast<std::size_t>(k)] >= lo && time_[static_cast<std::size_t>(k)] <= hi) out.push_back(k);
+  return out;
+}
+
+}  // namespace granular::analysis
