@@ -1,0 +1,76 @@
+#pragma once
+// Cell list: a grid of cells at least one contact distance wide, each a
+// doubly linked list of its particles, so that a particle's partners are in
+// the 27 cells around it and moving between cells is O(1).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "granular/geometry.hpp"
+
+namespace granular {
+
+class CellGrid {
+ public:
+  CellGrid() = default;
+  // Grid over [lo, lo + extent) with cells no narrower than `min_width`.
+  CellGrid(const Vec3& lo, const Vec3& extent, const std::array<bool, 3>& periodic, double min_width, int particles);
+
+  int count(int d) const { return n_[d]; }
+  int cells() const { return n_[0] * n_[1] * n_[2]; }
+  int cell_of(int i) const { return cell_[i]; }
+  int head(int c) const { return head_[c]; }
+  int next(int i) const { return next_[i]; }
+  std::array<int, 3> coords(int c) const { return {c % n_[0], (c / n_[0]) % n_[1], c / (n_[0] * n_[1])}; }
+  int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
+  // Cell containing a position (clamped to the grid).
+  int locate(const Vec3& p) const;
+  double lower(int d, int k) const { return lo_[d] + k * width_[d]; }
+  double upper(int d, int k) const { return k + 1 == n_[d] ? lo_[d] + extent_[d] : lo_[d] + (k + 1) * width_[d]; }
+  const Vec3& width() const { return width_; }
+
+  void insert(int i, int c);
+  void remove(int i);
+  void move(int i, int c) { remove(i); insert(i, c); }
+
+  // Calls f(j) for every particle j in the 27 cells around cell c.
+  template <class F>
+  void for_neighbours(int c, F&& f) const;
+
+  // The raw lists, for checkpoints: the order in each cell decides ties.
+  std::vector<std::int32_t> head_, next_, prev_, cell_;
+
+ private:
+  std::array<int, 3> n_{1, 1, 1};
+  std::array<bool, 3> periodic_{true, true, true};
+  Vec3 lo_ = Vec3::Zero(), extent_ = Vec3::Ones(), width_ = Vec3::Ones();
+};
+
+template <class F>
+void CellGrid::for_neighbours(int c, F&& f) const {
+  const auto [cx, cy, cz] = coords(c);
+  for (int dz = -1; dz <= 1; ++dz) {
+    int z = cz + dz;
+    if (z < 0 || z >= n_[2]) {
+      if (!periodic_[2]) continue;
+      z = (z + n_[2]) % n_[2];
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      int y = cy + dy;
+      if (y < 0 || y >= n_[1]) {
+        if (!periodic_[1]) continue;
+        y = (y + n_[1]) % n_[1];
+      }
+      for (int dx = -1; dx <= 1; ++dx) {
+        int x = cx + dx;
+        if (x < 0 || x >= n_[0]) {
+          if (!periodic_[0]) continue;
+          x = (x + n_[0]) % n_[0];
+        }
+        for (int j = head_[index(x, y, z)]; j >= 0; j = next_[j]) f(j);
+      }
+    }
+  }
+}
+
+}  // namespace granular

@@ -1,0 +1,44 @@
+#pragma once
+// When does a pair touch? Overlap-safe and free of cancellation (Bannerman,
+// Strobl, Formella & Poschel, Comput. Part. Mech. 1, 191, 2014): a pair that
+// overlaps by round-off and approaches collides at once; one that recedes is
+// left to separate. `growth` is d(sigma)/dt of a Lubachevsky-Stillinger
+// compression (0 otherwise), which adds to the closing speed.
+#include <cmath>
+#include <limits>
+
+#include "granular/state.hpp"
+
+namespace granular {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+// Time from now until |dr + dv t| = sigma + growth t, or kNever.
+inline double pair_time(const Vec3& dr, const Vec3& dv, double sigma, double growth) {
+  const double b = dr.dot(dv) - sigma * growth;  // half the rate of change of r^2 - sigma^2
+  const double A = dv.squaredNorm() - growth * growth;
+  const double C = dr.squaredNorm() - sigma * sigma;
+  if (b >= 0) {
+    if (A >= 0) return kNever;  // receding for ever
+    if (C <= 0) return -b / A;  // overlapping and receding, but growth catches up then
+  }
+  const double disc = b * b - A * C;
+  if (disc <= 0) return kNever;  // they miss
+  const double t = C / (-b + std::sqrt(disc));
+  return t > 0 ? t : 0.0;
+}
+
+// Time until a coordinate x moving at u leaves [lo, hi]; `up` says through which end.
+inline double exit_time(double x, double u, double lo, double hi, bool& up) {
+  if (u > 0) {
+    up = true;
+    return std::max(0.0, (hi - x) / u);
+  }
+  if (u < 0) {
+    up = false;
+    return std::max(0.0, (lo - x) / u);
+  }
+  return kNever;
+}
+
+}  // namespace granular

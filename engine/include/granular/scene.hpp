@@ -1,0 +1,81 @@
+#pragma once
+// One run, as read from a scene JSON checked against config/scene.schema.json,
+// with the schema's defaults filled in and the diameter derived from phi.
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace granular {
+
+enum class GeometryKind { Periodic, Couette };
+
+struct WallSpec {
+  int nx = 0, ny = 0;  // hemispheres per wall along x and y
+  double jitter = 0;   // displacement, fraction of the spacing
+  double speed = 0;    // U: top +U, bottom -U along x
+};
+
+struct CollisionSpec {
+  double restitution = 1;
+  double friction = 0;
+  std::optional<double> beta0, V0, tc;
+  bool rough() const { return friction > 0; }
+};
+
+struct Scene {
+  std::string file;        // where it came from, for messages
+  nlohmann::json json;     // the whole scene after defaults
+  std::string name;
+  std::uint64_t seed = 1;
+
+  GeometryKind kind = GeometryKind::Periodic;
+  Eigen::Vector3d box{1, 1, 1};
+  std::optional<WallSpec> walls;
+
+  int count = 0;
+  double solid_fraction = 0;
+  double density = 0;
+  double diameter = 0;  // derived: N pi sigma^3 / 6 = phi Lx Ly Lz
+
+  CollisionSpec collision;
+
+  double temperature = 0;
+  double growth_rate = 0;
+  double max_collisions_per_grain = 0;
+
+  // run, all times in seconds
+  double end_time = std::numeric_limits<double>::infinity();
+  std::uint64_t end_collisions = std::numeric_limits<std::uint64_t>::max();
+  double sample_interval = 0;
+  std::vector<double> snapshot_times;
+  std::optional<double> trajectory_interval;
+  double checkpoint_seconds = 300;
+  int profile_bins = 20;
+
+  bool couette() const { return kind == GeometryKind::Couette; }
+  // The shear rate 2U/Lz, or 0 (periodic or still walls).
+  double shear_rate() const { return walls ? 2 * walls->speed / box.z() : 0.0; }
+  // t* = t U / Lz; seconds per unit t* (1 where t* is undefined).
+  double seconds_per_t_star() const { return walls && walls->speed > 0 ? box.z() / walls->speed : 1.0; }
+  bool has_t_star() const { return walls && walls->speed > 0; }
+  // P* = P / (4 rho R^2 gamma^2), with P = rho (pi sigma^3 / 6) dv / (A dt): this is the factor from
+  // velocity change per unit area per unit time (grains of unit mass) to P*.
+  double stress_scale() const;
+  // Converts a duration at JSON pointer `where` ({"t_star": x} or {"time": x}) to seconds.
+  double seconds(const nlohmann::json& interval, const std::string& where) const;
+};
+
+// Parses, fills defaults, validates against the schema and checks the
+// contradictions a schema cannot express. Throws InputError naming the file,
+// the JSON pointer and what was expected.
+Scene load_scene(const std::string& path);
+Scene scene_from_json(const nlohmann::json& json, const std::string& origin);
+
+// The schema text compiled into the programs.
+const nlohmann::json& scene_schema();
+
+}  // namespace granular

@@ -1,0 +1,54 @@
+#pragma once
+// The stage contract shared by every program: flags, exit codes, atomic
+// output, provenance, and refusing an input written by the wrong stage.
+#include <functional>
+#include <string>
+
+#include "granular/h5.hpp"
+#include "granular/scene.hpp"
+
+namespace granular {
+
+struct StageSpec {
+  std::string name;         // "shear"
+  std::string description;  // one paragraph for --help
+  std::string input_stage;  // stage that must have written --in; empty: no --in
+  bool resumable = false;   // offers --resume
+};
+
+struct StageArgs {
+  std::string config, in, out;
+  bool resume = false;
+};
+
+// Parses the flags, loads the scene, runs `body`, and maps what it throws to
+// the exit codes: 0 done, 2 bad input (InputError, bad flags), 1 anything else.
+int run_stage(int argc, char** argv, const StageSpec& spec,
+              const std::function<int(const StageArgs&, const Scene&)>& body);
+
+// Opens `path` for reading and checks that `stage` wrote it.
+h5::File open_input(const std::string& path, const std::string& stage);
+
+// An output written under a temporary name and renamed when complete, so a
+// killed stage never leaves a file that looks finished.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::string path);
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  ~AtomicOutput();  // removes the temporary file unless committed
+  const std::string& temporary() const { return temporary_; }
+  void commit();
+
+ private:
+  std::string path_, temporary_;
+  bool committed_ = false;
+};
+
+// /h5md (H5MD 1.1 header) and /parameters attributes: scene_json, stage,
+// version, input_sha256 (empty without an input).
+void write_provenance(const h5::File& f, const Scene& scene, const std::string& stage, const std::string& input_path);
+
+std::string sha256_of_file(const std::string& path);
+
+}  // namespace granular

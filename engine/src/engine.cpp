@@ -1,0 +1,14 @@
+#include "granular/engine.hpp"
+
+namespace granular {
+
+CellGrid make_cells(const Geometry& g, double diameter, int particles) {
+  Vec3 lo = Vec3::Zero(), extent = g.box;
+  if (!g.periodic[2]) {
+    lo.z() = -0.5 * diameter;
+    extent.z() = g.box.z() + diameter;
+  }
+  return CellGrid(lo, extent, g.periodic, diameter, particles);
+}
+
+}  // namespace granular

@@ -1,0 +1,262 @@
+#include "granular/h5.hpp"
+
+#include <type_traits>
+
+#include "granular/error.hpp"
+
+namespace granular::h5 {
+namespace {
+
+// HDF5 prints its own error stack unless told not to; we report our own.
+struct QuietErrors {
+  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const QuietErrors quiet_errors;
+
+template <class T>
+hid_t native_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
+  else if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
+  else if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+  else static_assert(sizeof(T) == 0, "unsupported HDF5 element type");
+}
+
+// Owns one HDF5 identifier and closes it with the right function.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*closer)(hid_t)) : id_(id), closer_(closer) {}
+  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() {
+    if (id_ >= 0) closer_(id_);
+  }
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*closer_)(hid_t);
+};
+
+[[noreturn]] void fail_write(const File& f, const std::string& what) {
+  throw std::runtime_error(f.path() + ": cannot write " + what);
+}
+
+Handle open_object(const File& f, const std::string& object) {
+  Handle h(H5Oopen(f.id(), object.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!h.ok()) throw InputError(f.path() + ": missing " + object);
+  return h;
+}
+
+}  // namespace
+
+File File::create(const std::string& path) {
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw InputError(path + ": cannot create the file (is the folder there and writable?)");
+  return File(id, path);
+}
+
+File File::open(const std::string& path) {
+  htri_t is_h5 = H5Fis_hdf5(path.c_str());
+  if (is_h5 <= 0) throw InputError(path + ": not a readable HDF5 file");
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) throw InputError(path + ": cannot open as HDF5 (truncated or damaged?)");
+  return File(id, path);
+}
+
+File::File(File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) { other.id_ = -1; }
+
+File& File::operator=(File&& other) noexcept {
+  if (this != &other) {
+    close();
+    id_ = other.id_;
+    path_ = std::move(other.path_);
+    other.id_ = -1;
+  }
+  return *this;
+}
+
+File::~File() { close(); }
+
+void File::close() {
+  if (id_ >= 0) H5Fclose(id_);
+  id_ = -1;
+}
+
+bool File::exists(const std::string& object) const {
+  if (object == "/") return true;
+  // Check each link on the way down: H5Lexists fails on a missing parent.
+  std::size_t pos = 0;
+  while ((pos = object.find('/', pos + 1)) != std::string::npos) {
+    if (H5Lexists(id_, object.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+  }
+  return H5Lexists(id_, object.c_str(), H5P_DEFAULT) > 0;
+}
+
+void make_group(const File& f, const std::string& path) {
+  if (f.exists(path)) return;
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Handle g(H5Gcreate2(f.id(), path.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) fail_write(f, "group " + path);
+}
+
+template <class T>
+void write(const File& f, const std::string& path, const std::vector<T>& data, Dims dims, bool compress) {
+  if (dims.empty()) dims = {static_cast<hsize_t>(data.size())};
+  hsize_t total = 1;
+  for (hsize_t d : dims) total *= d;
+  if (total != data.size()) fail_write(f, path + " (shape does not match the data)");
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (compress && total > 0) {
+    Dims chunk = dims;
+    chunk[0] = 1;  // one frame per chunk
+    H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), 4);
+  }
+  Handle set(H5Dcreate2(f.id(), path.c_str(), native_type<T>(), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+             H5Dclose);
+  if (!set.ok()) fail_write(f, path);
+  if (total > 0 && H5Dwrite(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    fail_write(f, path);
+}
+
+Dims shape(const File& f, const std::string& path) {
+  if (!f.exists(path)) throw InputError(f.path() + ": missing dataset " + path);
+  Handle set(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!set.ok()) throw InputError(f.path() + ": " + path + " is not a dataset");
+  Handle space(H5Dget_space(set.get()), H5Sclose);
+  int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) throw InputError(f.path() + ": cannot read the shape of " + path);
+  Dims dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return dims;
+}
+
+template <class T>
+std::vector<T> read(const File& f, const std::string& path, Dims* dims_out) {
+  Dims dims = shape(f, path);
+  hsize_t total = 1;
+  for (hsize_t d : dims) total *= d;
+  std::vector<T> data(total);
+  Handle set(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (total > 0 && H5Dread(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw InputError(f.path() + ": cannot read " + path + " (truncated file or wrong type?)");
+  if (dims_out) *dims_out = dims;
+  return data;
+}
+
+#define GRANULAR_H5_INSTANTIATE(T)                                                                   \
+  template void write<T>(const File&, const std::string&, const std::vector<T>&, Dims, bool); \
+  template std::vector<T> read<T>(const File&, const std::string&, Dims*);
+GRANULAR_H5_INSTANTIATE(double)
+GRANULAR_H5_INSTANTIATE(float)
+GRANULAR_H5_INSTANTIATE(std::int32_t)
+GRANULAR_H5_INSTANTIATE(std::int64_t)
+GRANULAR_H5_INSTANTIATE(std::uint64_t)
+GRANULAR_H5_INSTANTIATE(std::uint8_t)
+#undef GRANULAR_H5_INSTANTIATE
+
+namespace {
+
+template <class T>
+void write_attr_array(const File& f, const std::string& object, const std::string& name, const std::vector<T>& v) {
+  Handle obj = open_object(f, object);
+  if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
+  hsize_t n = v.size();
+  Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle attr(H5Acreate2(obj.get(), name.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose);
+  if (!attr.ok() || H5Awrite(attr.get(), native_type<T>(), v.data()) < 0) fail_write(f, object + "@" + name);
+}
+
+Handle open_attr(const File& f, const std::string& object, const std::string& name) {
+  Handle obj = open_object(f, object);
+  Handle attr(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!attr.ok()) throw InputError(f.path() + ": missing attribute " + object + "@" + name);
+  return attr;
+}
+
+template <class T>
+T read_attr_scalar(const File& f, const std::string& object, const std::string& name) {
+  Handle attr = open_attr(f, object, name);
+  T value{};
+  if (H5Aread(attr.get(), native_type<T>(), &value) < 0)
+    throw InputError(f.path() + ": attribute " + object + "@" + name + " is not a number");
+  return value;
+}
+
+}  // namespace
+
+void write_attr(const File& f, const std::string& object, const std::string& name, const std::string& value) {
+  Handle obj = open_object(f, object);
+  if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(H5Acreate2(obj.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  const char* text = value.empty() ? "" : value.c_str();
+  if (!attr.ok() || H5Awrite(attr.get(), type.get(), text) < 0) fail_write(f, object + "@" + name);
+}
+
+void write_attr(const File& f, const std::string& object, const std::string& name, double value) {
+  write_attr_array<double>(f, object, name, {value});
+}
+void write_attr(const File& f, const std::string& object, const std::string& name, std::int64_t value) {
+  write_attr_array<std::int64_t>(f, object, name, {value});
+}
+void write_attr(const File& f, const std::string& object, const std::string& name, const std::vector<double>& value) {
+  write_attr_array(f, object, name, value);
+}
+void write_attr(const File& f, const std::string& object, const std::string& name,
+                const std::vector<std::int64_t>& value) {
+  write_attr_array(f, object, name, value);
+}
+
+std::string read_attr_string(const File& f, const std::string& object, const std::string& name) {
+  Handle attr = open_attr(f, object, name);
+  Handle type(H5Aget_type(attr.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING)
+    throw InputError(f.path() + ": attribute " + object + "@" + name + " is not a string");
+  if (H5Tis_variable_str(type.get()) > 0) {
+    char* text = nullptr;
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    if (H5Aread(attr.get(), mem.get(), &text) < 0 || !text)
+      throw InputError(f.path() + ": cannot read attribute " + object + "@" + name);
+    std::string out(text);
+    H5free_memory(text);
+    return out;
+  }
+  std::size_t size = H5Tget_size(type.get());
+  std::string out(size, '\0');
+  if (H5Aread(attr.get(), type.get(), out.data()) < 0)
+    throw InputError(f.path() + ": cannot read attribute " + object + "@" + name);
+  out.resize(out.find('\0') == std::string::npos ? size : out.find('\0'));
+  return out;
+}
+
+double read_attr_double(const File& f, const std::string& object, const std::string& name) {
+  return read_attr_scalar<double>(f, object, name);
+}
+
+std::int64_t read_attr_int(const File& f, const std::string& object, const std::string& name) {
+  return read_attr_scalar<std::int64_t>(f, object, name);
+}
+
+bool has_attr(const File& f, const std::string& object, const std::string& name) {
+  if (!f.exists(object)) return false;
+  Handle obj = open_object(f, object);
+  return H5Aexists(obj.get(), name.c_str()) > 0;
+}
+
+}  // namespace granular::h5

@@ -1,0 +1,99 @@
+#include "granular/h5md_io.hpp"
+
+#include <cmath>
+
+#include "granular/error.hpp"
+
+namespace granular {
+
+template <class T>
+void write_element(const h5::File& f, const std::string& group, const std::vector<double>& times,
+                   const std::vector<T>& values, std::size_t particles, bool compress) {
+  const hsize_t frames = times.size();
+  std::vector<std::int64_t> steps(frames);
+  for (hsize_t k = 0; k < frames; ++k) steps[k] = static_cast<std::int64_t>(k);
+  h5::write(f, group + "/step", steps);
+  h5::write(f, group + "/time", times);
+  h5::write(f, group + "/value", values, {frames, particles, 3}, compress);
+}
+template void write_element<double>(const h5::File&, const std::string&, const std::vector<double>&,
+                                    const std::vector<double>&, std::size_t, bool);
+template void write_element<float>(const h5::File&, const std::string&, const std::vector<double>&,
+                                   const std::vector<float>&, std::size_t, bool);
+template void write_element<std::int32_t>(const h5::File&, const std::string&, const std::vector<double>&,
+                                          const std::vector<std::int32_t>&, std::size_t, bool);
+
+void write_boxes(const h5::File& f, const Scene& scene) {
+  for (const char* set : {"grains", "walls"}) {
+    std::string box = std::string("/particles/") + set + "/box";
+    h5::make_group(f, box);
+    h5::write_attr(f, box, "dimension", std::int64_t{3});
+    h5::write_attr(f, box, "boundary", std::string(scene.couette() ? "periodic periodic none" : "periodic periodic periodic"));
+    h5::write(f, box + "/edges", std::vector<double>{scene.box.x(), scene.box.y(), scene.box.z()});
+  }
+}
+
+namespace {
+
+std::vector<double> columns(const Eigen::Matrix3Xd& m, int first, int count) {
+  const double* p = m.data() + 3 * first;
+  return std::vector<double>(p, p + 3 * count);
+}
+
+}  // namespace
+
+void write_state_frame(const h5::File& f, const Scene& scene, const State& s, double T, double time_value) {
+  Eigen::Matrix3Xd r(3, s.size());
+  for (int i = 0; i < s.size(); ++i) r.col(i) = s.position_at(i, T);
+  const std::vector<double> times{time_value};
+  const int ng = s.grains, nw = s.walls();
+  write_element(f, "/particles/grains/position", times, columns(r, 0, ng), ng);
+  write_element(f, "/particles/grains/velocity", times, columns(s.v, 0, ng), ng);
+  if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", times, columns(s.w, 0, ng), ng);
+  const std::int32_t* img = s.image.data();
+  write_element(f, "/particles/grains/image", times, std::vector<std::int32_t>(img, img + 3 * ng), ng);
+  if (nw > 0) {
+    write_element(f, "/particles/walls/position", times, columns(r, ng, nw), nw);
+    write_element(f, "/particles/walls/velocity", times, columns(s.v, ng, nw), nw);
+  }
+  write_boxes(f, scene);
+  h5::write_attr(f, "/particles/grains", "diameter", scene.diameter);
+}
+
+World read_initial_world(const Scene& scene, const h5::File& f) {
+  World world = make_world(scene);
+  State& s = world.state;
+  h5::Dims dims;
+  auto r = h5::read<double>(f, "/particles/grains/position/value", &dims);
+  if (dims.size() != 3 || dims[1] != static_cast<hsize_t>(scene.count) || dims[2] != 3)
+    throw InputError(f.path() + ": /particles/grains/position/value: expected 1 x " + std::to_string(scene.count) +
+                     " x 3 for the scene's /grains/count; was it made for another scene?");
+  const double d = h5::read_attr_double(f, "/particles/grains", "diameter");
+  if (std::abs(d - scene.diameter) > 1e-12 * scene.diameter)
+    throw InputError(f.path() + ": /particles/grains@diameter: " + std::to_string(d) +
+                     " differs from the scene's " + std::to_string(scene.diameter) + " (another box or solid fraction)");
+  auto v = h5::read<double>(f, "/particles/grains/velocity/value");
+  auto img = h5::read<std::int32_t>(f, "/particles/grains/image/value");
+  const int ng = scene.count;
+  for (std::size_t k = 0; k < 3 * static_cast<std::size_t>(ng); ++k) {
+    if (!std::isfinite(r[k]) || !std::isfinite(v[k]))
+      throw InputError(f.path() + ": /particles/grains: a position or velocity is not finite");
+    s.r.data()[k] = r[k];
+    s.v.data()[k] = v[k];
+    s.image.data()[k] = img[k];
+  }
+  if (s.has_spin() && f.exists("/particles/grains/angular_velocity/value")) {
+    auto w = h5::read<double>(f, "/particles/grains/angular_velocity/value");
+    std::copy(w.begin(), w.begin() + 3 * ng, s.w.data());
+  }
+  if (s.walls() > 0) {
+    auto rw = h5::read<double>(f, "/particles/walls/position/value", &dims);
+    if (dims[1] != static_cast<hsize_t>(s.walls()))
+      throw InputError(f.path() + ": /particles/walls/position/value: expected " + std::to_string(s.walls()) +
+                       " wall hemispheres for the scene's /geometry/walls/lattice");
+    std::copy(rw.begin(), rw.end(), s.r.data() + 3 * ng);
+  }
+  return world;
+}
+
+}  // namespace granular

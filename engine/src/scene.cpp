@@ -1,0 +1,217 @@
+#include "granular/scene.hpp"
+
+#include <cmath>
+#include <algorithm>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
+
+#include "granular/error.hpp"
+
+namespace granular {
+
+extern const char* const scene_schema_text;
+
+namespace {
+
+using nlohmann::json;
+
+// Random close packing, with a little margin: above it no compression gets there.
+constexpr double kRandomClosePacking = 0.645;
+
+const json& resolve(const json& schema, const json& node) {
+  if (node.contains("$ref")) {
+    std::string ref = node["$ref"].get<std::string>();
+    return schema.at(json::json_pointer(ref.substr(1)));
+  }
+  return node;
+}
+
+// valijson does not fill defaults: walk the schema's object properties.
+void fill_defaults(const json& schema, const json& node, json& value) {
+  const json& s = resolve(schema, node);
+  if (!value.is_object() || !s.contains("properties")) return;
+  for (const auto& [key, sub] : s["properties"].items()) {
+    if (!value.contains(key) && sub.contains("default")) value[key] = sub["default"];
+    if (value.contains(key)) fill_defaults(schema, sub, value[key]);
+  }
+}
+
+// valijson's context is a list like ["<root>", "[geometry]", "[box]", "[2]"].
+std::string pointer_of(const std::vector<std::string>& context) {
+  std::string out;
+  for (std::size_t i = 1; i < context.size(); ++i) {
+    std::string part = context[i];
+    if (part.size() >= 2 && part.front() == '[' && part.back() == ']') part = part.substr(1, part.size() - 2);
+    if (part.size() >= 2 && part.front() == '"' && part.back() == '"') part = part.substr(1, part.size() - 2);
+    out += "/" + part;
+  }
+  return out.empty() ? "/" : out;
+}
+
+void validate(const json& schema_json, const json& value, const std::string& origin) {
+  static const std::unique_ptr<valijson::Schema> schema = [&] {
+    auto s = std::make_unique<valijson::Schema>();
+    valijson::SchemaParser parser;
+    valijson::adapters::NlohmannJsonAdapter adapter(schema_json);
+    parser.populateSchema(adapter, *s);
+    return s;
+  }();
+  valijson::Validator validator;
+  valijson::ValidationResults results;
+  valijson::adapters::NlohmannJsonAdapter target(value);
+  if (validator.validate(*schema, target, &results)) return;
+  // The deepest error is the most specific one.
+  valijson::ValidationResults::Error best, error;
+  std::size_t depth = 0;
+  while (results.popError(error)) {
+    if (error.context.size() > depth) {
+      depth = error.context.size();
+      best = error;
+    }
+  }
+  throw InputError(origin + ": " + pointer_of(best.context) + ": " + best.description);
+}
+
+[[noreturn]] void refuse(const std::string& origin, const std::string& pointer, const std::string& what) {
+  throw InputError(origin + ": " + pointer + ": " + what);
+}
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+const nlohmann::json& scene_schema() {
+  static const nlohmann::json schema = nlohmann::json::parse(scene_schema_text);
+  return schema;
+}
+
+double Scene::stress_scale() const {
+  double R = diameter / 2, gamma = shear_rate();
+  double grain_mass = density * M_PI * std::pow(diameter, 3) / 6;
+  return gamma > 0 ? grain_mass / (4 * density * R * R * gamma * gamma) : grain_mass / (4 * density * R * R);
+}
+
+double Scene::seconds(const nlohmann::json& interval, const std::string& where) const {
+  if (interval.contains("time")) return interval["time"].get<double>();
+  if (!has_t_star()) refuse(file, where + "/t_star", "t* needs a Couette scene with moving walls; give \"time\" in seconds");
+  return interval["t_star"].get<double>() * seconds_per_t_star();
+}
+
+Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
+  json value = input;
+  fill_defaults(scene_schema(), scene_schema(), value);
+  validate(scene_schema(), value, origin);
+
+  Scene s;
+  s.file = origin;
+  s.json = value;
+  s.name = value["name"];
+  s.seed = value["seed"];
+  const json& g = value["geometry"];
+  s.kind = g["kind"] == "couette" ? GeometryKind::Couette : GeometryKind::Periodic;
+  for (int d = 0; d < 3; ++d) s.box[d] = g["box"][d];
+  if (g.contains("walls")) {
+    const json& w = g["walls"];
+    s.walls = WallSpec{w["lattice"][0], w["lattice"][1], w["jitter"], w["speed"]};
+  }
+  if (s.couette() && !s.walls) refuse(origin, "/geometry/walls", "a Couette scene needs walls {lattice, speed}");
+  if (!s.couette() && s.walls) refuse(origin, "/geometry/walls", "a periodic scene has no walls");
+
+  s.count = value["grains"]["count"];
+  s.solid_fraction = value["grains"]["solid_fraction"];
+  s.density = value["grains"]["density"];
+  double volume = s.box.prod();
+  s.diameter = std::cbrt(6 * s.solid_fraction * volume / (M_PI * s.count));
+
+  const json& c = value["collision"];
+  s.collision.restitution = c["restitution"];
+  s.collision.friction = c["friction"];
+  if (!c["beta0"].is_null()) s.collision.beta0 = c["beta0"].get<double>();
+  if (!c["V0"].is_null()) s.collision.V0 = c["V0"].get<double>();
+  if (!c["tc"].is_null()) s.collision.tc = c["tc"].get<double>();
+  if (s.collision.rough() && !s.collision.beta0)
+    refuse(origin, "/collision/beta0", "friction > 0 needs beta0, a number in [-1, 1]");
+
+  const json& init = value["initialise"];
+  s.temperature = init["temperature"];
+  s.growth_rate = init["growth_rate"];
+  s.max_collisions_per_grain = init["max_collisions_per_grain"];
+
+  // Contradictions the schema cannot see.
+  const double sigma = s.diameter;
+  for (int d = 0; d < 3; ++d) {
+    bool periodic = d < 2 || !s.couette();
+    if (periodic && s.box[d] < 3 * sigma)
+      refuse(origin, "/geometry/box/" + std::to_string(d),
+             "periodic side " + num(s.box[d]) + " is under 3 grain diameters (" + num(3 * sigma) +
+                 "); use more grains or a lower solid fraction");
+  }
+  double free_volume = volume;
+  if (s.couette()) {
+    if (s.box.z() < 2 * sigma)
+      refuse(origin, "/geometry/box/2", "Lz = " + num(s.box.z()) + " is under two grain diameters (" +
+                                            num(2 * sigma) + ")");
+    for (int d = 0; d < 2; ++d) {
+      int n = d == 0 ? s.walls->nx : s.walls->ny;
+      double spacing = s.box[d] / n;
+      if (spacing < 0.5 * sigma || spacing > 2 * sigma)
+        refuse(origin, "/geometry/walls/lattice/" + std::to_string(d),
+               "wall spacing " + num(spacing) + " must be between half and twice the grain diameter " +
+                   num(sigma) + ": the lattice does not fit the box");
+    }
+    // Hemispheres of both walls take their volume out of the gap.
+    free_volume -= 2.0 * s.walls->nx * s.walls->ny * M_PI * std::pow(sigma, 3) / 12;
+  }
+  double packing = s.count * M_PI * std::pow(sigma, 3) / 6 / free_volume;
+  if (packing >= kRandomClosePacking)
+    refuse(origin, "/grains/solid_fraction",
+           "the grains would fill " + num(packing) + " of the free volume, at or above random close packing (" +
+               num(kRandomClosePacking) + "): unreachable");
+
+  const json& r = value["run"];
+  const json& end = r["end"];
+  if (end.contains("t_star") || end.contains("time")) s.end_time = s.seconds(end, "/run/end");
+  if (end.contains("collisions")) s.end_collisions = end["collisions"];
+  if (r.contains("sample")) {
+    s.sample_interval = s.seconds(r["sample"], "/run/sample");
+  } else if (std::isfinite(s.end_time)) {
+    s.sample_interval = s.end_time / 1000;
+  } else {
+    refuse(origin, "/run/sample", "a run that ends by collisions needs a sample interval {\"time\": s}");
+  }
+  const json& snaps = r["snapshots"];
+  for (const char* key : {"t_star", "time"}) {
+    if (!snaps.contains(key)) continue;
+    for (const json& t : snaps[key]) s.snapshot_times.push_back(s.seconds(json{{key, t}}, "/run/snapshots"));
+  }
+  std::sort(s.snapshot_times.begin(), s.snapshot_times.end());
+  if (!r["trajectory"].is_null()) s.trajectory_interval = s.seconds(r["trajectory"], "/run/trajectory");
+  s.checkpoint_seconds = r["checkpoint_seconds"];
+  s.profile_bins = r["profile_bins"];
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the scene file");
+  json value;
+  try {
+    value = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": malformed JSON at byte " + std::to_string(e.byte) + ": expected a JSON object");
+  }
+  return scene_from_json(value, path);
+}
+
+}  // namespace granular

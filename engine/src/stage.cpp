@@ -1,0 +1,111 @@
+#include "granular/stage.hpp"
+
+#include <openssl/evp.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "granular/error.hpp"
+
+namespace granular {
+
+int run_stage(int argc, char** argv, const StageSpec& spec,
+              const std::function<int(const StageArgs&, const Scene&)>& body) {
+  CLI::App app(spec.description, spec.name);
+  StageArgs args;
+  app.add_option("--config", args.config, "scene JSON (config/scene.schema.json)")->required();
+  if (!spec.input_stage.empty())
+    app.add_option("--in", args.in, "input HDF5 written by `" + spec.input_stage + "`")->required();
+  app.add_option("--out", args.out, "output HDF5 (written under a temporary name, renamed when done)")->required();
+  if (spec.resumable) app.add_flag("--resume", args.resume, "continue from the checkpoint beside --out");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << spec.name << ": " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  try {
+    Scene scene = load_scene(args.config);
+    return body(args, scene);
+  } catch (const InputError& e) {
+    std::cerr << spec.name << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << spec.name << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+h5::File open_input(const std::string& path, const std::string& stage) {
+  h5::File f = h5::File::open(path);
+  if (!h5::has_attr(f, "/parameters", "stage"))
+    throw InputError(path + ": /parameters@stage: missing; expected a file written by `" + stage + "`");
+  std::string writer = h5::read_attr_string(f, "/parameters", "stage");
+  if (writer != stage)
+    throw InputError(path + ": /parameters@stage: written by `" + writer + "`, expected `" + stage + "`");
+  return f;
+}
+
+AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
+  temporary_ = path_ + ".tmp-" + std::to_string(::getpid());
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!committed_) std::remove(temporary_.c_str());
+}
+
+void AtomicOutput::commit() {
+  std::error_code ec;
+  std::filesystem::rename(temporary_, path_, ec);
+  if (ec) throw std::runtime_error("cannot rename " + temporary_ + " to " + path_ + ": " + ec.message());
+  committed_ = true;
+}
+
+void write_provenance(const h5::File& f, const Scene& scene, const std::string& stage, const std::string& input_path) {
+  h5::make_group(f, "/h5md/creator");
+  h5::make_group(f, "/h5md/author");
+  h5::write_attr(f, "/h5md", "version", std::vector<std::int64_t>{1, 1});
+  h5::write_attr(f, "/h5md/creator", "name", std::string("granular-shear ") + stage);
+  h5::write_attr(f, "/h5md/creator", "version", std::string(GRANULAR_VERSION));
+  const char* user = std::getenv("USER");
+  h5::write_attr(f, "/h5md/author", "name", std::string(user ? user : "unknown"));
+  h5::make_group(f, "/parameters");
+  h5::write_attr(f, "/parameters", "scene_json", scene.json.dump());
+  h5::write_attr(f, "/parameters", "stage", stage);
+  h5::write_attr(f, "/parameters", "version", std::string(GRANULAR_VERSION));
+  h5::write_attr(f, "/parameters", "input_sha256", input_path.empty() ? std::string() : sha256_of_file(input_path));
+  h5::write_attr(f, "/parameters", "diameter", scene.diameter);
+  h5::write_attr(f, "/parameters", "solid_fraction_definition",
+                 std::string("N pi sigma^3 / 6 / (Lx Ly Lz)"));
+}
+
+std::string sha256_of_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read");
+  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
+  EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    EVP_DigestUpdate(ctx, buffer.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_DigestFinal_ex(ctx, digest, &length);
+  EVP_MD_CTX_free(ctx);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < length; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 15];
+  }
+  return out;
+}
+
+}  // namespace granular
