@@ -2,6 +2,7 @@
 
 #include "granular/analysis/slab_volume.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -32,14 +33,29 @@ void Rdf::add_frame(const Positions& x, const Box& box, double zlo, double zhi) 
   const int bins = static_cast<int>(pairs_.size());
   const double rmax2 = r_max_ * r_max_;
 
-  // Pair counts: each unordered pair once, credited to both centres.
+  // Pair counts: each unordered pair once, credited to both centres. Plain
+  // arrays and nearbyint keep the inner loop vectorisable.
+  std::array<std::vector<double>, 3> c;
+  std::array<double, 3> len{}, inv{};
+  for (int k = 0; k < 3; ++k) {
+    c[k].resize(static_cast<std::size_t>(n));
+    for (long i = 0; i < n; ++i) c[k][static_cast<std::size_t>(i)] = x(i, k);
+    len[k] = box.periodic[k] ? box.length[k] : 0.0;
+    inv[k] = box.periodic[k] ? 1.0 / box.length[k] : 0.0;
+  }
+  const double inv_dr = 1.0 / dr_;
   for (long i = 0; i < n; ++i) {
-    const Eigen::Vector3d a = x.row(i).transpose();
+    const auto si = static_cast<std::size_t>(i);
     for (long j = i + 1; j < n; ++j) {
-      const Eigen::Vector3d d = box.separation(a, x.row(j).transpose());
-      const double r2 = d.squaredNorm();
+      const auto sj = static_cast<std::size_t>(j);
+      double r2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double d = c[k][sj] - c[k][si];
+        d -= len[k] * std::nearbyint(d * inv[k]);
+        r2 += d * d;
+      }
       if (r2 >= rmax2) continue;
-      const int b = static_cast<int>(std::sqrt(r2) / dr_);
+      const int b = static_cast<int>(std::sqrt(r2) * inv_dr);
       if (b < bins) pairs_[static_cast<std::size_t>(b)] += 2.0;
     }
   }
@@ -50,10 +66,14 @@ void Rdf::add_frame(const Positions& x, const Box& box, double zlo, double zhi) 
   for (int b = 0; b < bins; ++b) {
     const double r1 = b * dr_, r2 = (b + 1) * dr_;
     double sum = 0.0;
+    const double full = 4.0 / 3.0 * std::numbers::pi * (r2 * r2 * r2 - r1 * r1 * r1);
     if (slab) {
-      for (long i = 0; i < n; ++i) sum += shell_volume_in_slab(r1, r2, x(i, 2), zlo, zhi);
+      for (long i = 0; i < n; ++i) {
+        const double z = x(i, 2);
+        sum += (z - zlo >= r2 && zhi - z >= r2) ? full : shell_volume_in_slab(r1, r2, z, zlo, zhi);
+      }
     } else {
-      sum = static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * (r2 * r2 * r2 - r1 * r1 * r1);
+      sum = static_cast<double>(n) * full;
     }
     ideal_[static_cast<std::size_t>(b)] += density * sum;
   }
