@@ -99,9 +99,14 @@ bool File::exists(const std::string& object) const {
 
 void make_group(const File& f, const std::string& path) {
   if (f.exists(path)) return;
+  // Parents one by one, each without timestamps.
+  const std::size_t slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) make_group(f, path.substr(0, slash));
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
-  Handle g(H5Gcreate2(f.id(), path.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(gcpl.get(), 0);
+  Handle g(H5Gcreate2(f.id(), path.c_str(), lcpl.get(), gcpl.get(), H5P_DEFAULT), H5Gclose);
   if (!g.ok()) fail_write(f, "group " + path);
 }
 
@@ -111,10 +116,12 @@ void write(const File& f, const std::string& path, const std::vector<T>& data, D
   hsize_t total = 1;
   for (hsize_t d : dims) total *= d;
   if (total != data.size()) fail_write(f, path + " (shape does not match the data)");
+  const std::size_t slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) make_group(f, path.substr(0, slash));
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
-  H5Pset_create_intermediate_group(lcpl.get(), 1);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), 0);  // no timestamps: same run, same bytes
   if (compress && total > 0) {
     Dims chunk = dims;
     chunk[0] = 1;  // one frame per chunk

@@ -38,8 +38,8 @@ class Engine {
   double contact_distance() const { return sigma_ + growth_ * (now_ - sigma_time_); }
   const Geometry& geometry() const { return geometry_; }
   const State& state() const { return state_; }
-  CellGrid& cells() { return cells_; }
-  EventQueue& queue() { return queue_; }
+  const CellGrid& cells() const { return cells_; }
+  const EventQueue& queue() const { return queue_; }
   const Rule& rule() const { return rule_; }
   // Checkpoints restore these exactly.
   void restore(double now, CellGrid cells, std::vector<Event> events) {

@@ -4,6 +4,7 @@
 // when it takes part in an event. Particles [0, grains) are grains; the rest
 // are wall hemispheres of infinite mass, fixed velocity and no spin.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <vector>
 

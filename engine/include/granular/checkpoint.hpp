@@ -1,0 +1,37 @@
+#pragma once
+// A checkpoint is the whole state of a run, exactly: particles with their
+// local times, the cell lists in their order, every pending event, the
+// collision log and the recorder. Taking one changes nothing, so a resumed
+// run ends bit-identical to an uninterrupted one.
+#include <string>
+
+#include "granular/engine.hpp"
+#include "granular/h5.hpp"
+#include "granular/recorder.hpp"
+
+namespace granular {
+
+// Everything but the engine's template-specific part.
+void save_state(const h5::File& f, const State& s);
+void load_state(const h5::File& f, State& s);
+void save_log(const h5::File& f, const CollisionLog& log, const EngineStats& stats);
+void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats);
+void save_cells(const h5::File& f, const CellGrid& cells);
+void load_cells(const h5::File& f, CellGrid& cells);
+void save_events(const h5::File& f, const std::vector<Event>& events);
+std::vector<Event> load_events(const h5::File& f);
+
+// Writes atomically (temporary name, then rename).
+template <class Rule>
+void save_checkpoint(const std::string& path, const std::string& scene_json, const Engine<Rule>& engine,
+                     const Recorder& recorder, double cpu_seconds);
+
+// Returns the CPU seconds spent before the checkpoint. Throws InputError if
+// the checkpoint belongs to another scene.
+template <class Rule>
+double load_checkpoint(const std::string& path, const std::string& scene_json, Engine<Rule>& engine, State& state,
+                       Recorder& recorder);
+
+}  // namespace granular
+
+#include "granular/checkpoint_impl.hpp"

@@ -1,0 +1,44 @@
+#pragma once
+// Template part of checkpoint.hpp.
+#include <cstdio>
+#include <filesystem>
+
+#include "granular/error.hpp"
+
+namespace granular {
+
+template <class Rule>
+void save_checkpoint(const std::string& path, const std::string& scene_json, const Engine<Rule>& engine,
+                     const Recorder& recorder, double cpu_seconds) {
+  const std::string temporary = path + ".writing";
+  {
+    h5::File f = h5::File::create(temporary);
+    h5::make_group(f, "/checkpoint");
+    h5::write_attr(f, "/checkpoint", "scene_json", scene_json);
+    h5::write_attr(f, "/checkpoint", "now", engine.now());
+    h5::write_attr(f, "/checkpoint", "cpu_seconds", cpu_seconds);
+    save_state(f, engine.state());
+    save_cells(f, engine.cells());
+    save_events(f, engine.queue().events());
+    save_log(f, engine.log, engine.stats);
+    recorder.save(f, "/checkpoint/recorder");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+template <class Rule>
+double load_checkpoint(const std::string& path, const std::string& scene_json, Engine<Rule>& engine, State& state,
+                       Recorder& recorder) {
+  h5::File f = h5::File::open(path);
+  if (h5::read_attr_string(f, "/checkpoint", "scene_json") != scene_json)
+    throw InputError(path + ": /checkpoint@scene_json: the checkpoint was made for another scene; remove it to start again");
+  load_state(f, state);
+  CellGrid cells = engine.cells();
+  load_cells(f, cells);
+  engine.restore(h5::read_attr_double(f, "/checkpoint", "now"), std::move(cells), load_events(f));
+  load_log(f, engine.log, engine.stats);
+  recorder.load(f, "/checkpoint/recorder");
+  return h5::read_attr_double(f, "/checkpoint", "cpu_seconds");
+}
+
+}  // namespace granular

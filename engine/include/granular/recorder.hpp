@@ -1,0 +1,54 @@
+#pragma once
+// What a run records on its way: time series sampled at run.sample (wall
+// stresses as P*, kinetic energies, the compressibility factor of periodic
+// scenes), the mean velocity profile, snapshots and the position trajectory.
+// It reads the state at scheduled times and never changes it.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "granular/collision_log.hpp"
+#include "granular/h5.hpp"
+#include "granular/scene.hpp"
+#include "granular/state.hpp"
+
+namespace granular {
+
+class Recorder {
+ public:
+  explicit Recorder(const Scene& scene);
+
+  // The earliest pending scheduled time (kNever when nothing is left).
+  double next_time() const;
+  // Records everything due at T, which must be next_time().
+  void observe(double T, const State& s, const CollisionLog& log);
+
+  // The whole record into a run.h5 (final state included as the last snapshot).
+  void write(const h5::File& f, const State& s, const CollisionLog& log, double T) const;
+  // Exactly what is needed to go on after a checkpoint.
+  void save(const h5::File& f, const std::string& group) const;
+  void load(const h5::File& f, const std::string& group);
+
+  // In the output's time unit: t* in a sheared Couette cell, seconds otherwise.
+  double time_value(double T) const { return T / scene_.seconds_per_t_star(); }
+  const std::vector<double>& series(const std::string& name) const { return series_.at(name); }
+
+ private:
+  void sample(double T, const State& s, const CollisionLog& log);
+  void snapshot(double T, const State& s);
+  void trajectory_frame(double T, const State& s);
+
+  const Scene& scene_;
+  std::uint64_t samples_ = 0, snapshots_ = 0, frames_ = 0;
+  std::map<std::string, std::vector<double>> series_;
+  double last_time_ = 0, last_virial_ = 0;
+  std::array<Vec3, 2> last_wall_{Vec3::Zero(), Vec3::Zero()};
+  std::vector<double> profile_sum_, profile_count_;
+  std::vector<double> snap_time_, snap_r_, snap_v_, snap_w_;
+  std::vector<std::int32_t> snap_image_;
+  std::vector<double> traj_time_;
+  std::vector<float> traj_r_;  // unwrapped positions
+};
+
+}  // namespace granular

@@ -1,0 +1,117 @@
+#include "granular/checkpoint.hpp"
+
+namespace granular {
+namespace {
+
+std::vector<double> flat(const Eigen::MatrixXd& m) { return std::vector<double>(m.data(), m.data() + m.size()); }
+
+template <class M>
+void unflat(const h5::File& f, const std::string& path, M& m) {
+  auto v = h5::read<typename M::Scalar>(f, path);
+  if (v.size() != static_cast<std::size_t>(m.size())) throw InputError(f.path() + ": " + path + ": wrong size");
+  std::copy(v.begin(), v.end(), m.data());
+}
+
+}  // namespace
+
+void save_state(const h5::File& f, const State& s) {
+  const std::string g = "/checkpoint/state/";
+  h5::write(f, g + "r", flat(s.r));
+  h5::write(f, g + "v", flat(s.v));
+  h5::write(f, g + "w", flat(s.w));
+  h5::write(f, g + "t", flat(s.t));
+  h5::write(f, g + "image", std::vector<std::int32_t>(s.image.data(), s.image.data() + s.image.size()));
+  h5::write(f, g + "counter", std::vector<std::uint64_t>(s.counter.begin(), s.counter.end()));
+  h5::write(f, g + "last_collision", flat(s.last_collision));
+}
+
+void load_state(const h5::File& f, State& s) {
+  const std::string g = "/checkpoint/state/";
+  unflat(f, g + "r", s.r);
+  unflat(f, g + "v", s.v);
+  unflat(f, g + "w", s.w);
+  unflat(f, g + "t", s.t);
+  unflat(f, g + "image", s.image);
+  auto c = h5::read<std::uint64_t>(f, g + "counter");
+  if (c.size() != s.counter.size()) throw InputError(f.path() + ": " + g + "counter: wrong size");
+  std::copy(c.begin(), c.end(), s.counter.begin());
+  unflat(f, g + "last_collision", s.last_collision);
+}
+
+void save_log(const h5::File& f, const CollisionLog& log, const EngineStats& stats) {
+  const std::string g = "/checkpoint/log/";
+  h5::write(f, g + "counts", std::vector<std::uint64_t>{log.grain_grain, log.grain_wall, log.grain_plane,
+                                                       stats.events, stats.cell_crossings, stats.stale,
+                                                       log.free_times.samples});
+  h5::write(f, g + "sums", std::vector<double>{log.virial, log.wall_momentum[0].x(), log.wall_momentum[0].y(),
+                                               log.wall_momentum[0].z(), log.wall_momentum[1].x(),
+                                               log.wall_momentum[1].y(), log.wall_momentum[1].z(),
+                                               log.free_times.sum});
+  h5::write(f, g + "free_times", log.free_times.counts);
+}
+
+void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats) {
+  const std::string g = "/checkpoint/log/";
+  auto c = h5::read<std::uint64_t>(f, g + "counts");
+  auto s = h5::read<double>(f, g + "sums");
+  log.grain_grain = c.at(0);
+  log.grain_wall = c.at(1);
+  log.grain_plane = c.at(2);
+  stats.events = c.at(3);
+  stats.cell_crossings = c.at(4);
+  stats.stale = c.at(5);
+  log.free_times.samples = c.at(6);
+  log.virial = s.at(0);
+  log.wall_momentum[0] = Vec3(s.at(1), s.at(2), s.at(3));
+  log.wall_momentum[1] = Vec3(s.at(4), s.at(5), s.at(6));
+  log.free_times.sum = s.at(7);
+  log.free_times.counts = h5::read<std::uint64_t>(f, g + "free_times");
+}
+
+void save_cells(const h5::File& f, const CellGrid& cells) {
+  h5::write(f, "/checkpoint/cells/head", cells.head_);
+  h5::write(f, "/checkpoint/cells/next", cells.next_);
+  h5::write(f, "/checkpoint/cells/prev", cells.prev_);
+  h5::write(f, "/checkpoint/cells/cell", cells.cell_);
+}
+
+void load_cells(const h5::File& f, CellGrid& cells) {
+  auto check = [&](const std::string& name, std::vector<std::int32_t>& into) {
+    auto v = h5::read<std::int32_t>(f, "/checkpoint/cells/" + name);
+    if (v.size() != into.size()) throw InputError(f.path() + ": /checkpoint/cells/" + name + ": wrong size");
+    into = std::move(v);
+  };
+  check("head", cells.head_);
+  check("next", cells.next_);
+  check("prev", cells.prev_);
+  check("cell", cells.cell_);
+}
+
+void save_events(const h5::File& f, const std::vector<Event>& events) {
+  std::vector<double> time;
+  std::vector<std::int64_t> partner, counter, kind;
+  for (const Event& e : events) {
+    time.push_back(e.time);
+    partner.push_back(e.partner);
+    counter.push_back(e.partner_counter);
+    kind.push_back(static_cast<std::int64_t>(e.kind));
+  }
+  h5::write(f, "/checkpoint/events/time", time);
+  h5::write(f, "/checkpoint/events/partner", partner);
+  h5::write(f, "/checkpoint/events/partner_counter", counter);
+  h5::write(f, "/checkpoint/events/kind", kind);
+}
+
+std::vector<Event> load_events(const h5::File& f) {
+  auto time = h5::read<double>(f, "/checkpoint/events/time");
+  auto partner = h5::read<std::int64_t>(f, "/checkpoint/events/partner");
+  auto counter = h5::read<std::int64_t>(f, "/checkpoint/events/partner_counter");
+  auto kind = h5::read<std::int64_t>(f, "/checkpoint/events/kind");
+  std::vector<Event> events(time.size());
+  for (std::size_t i = 0; i < time.size(); ++i)
+    events[i] = Event{time[i], static_cast<std::int32_t>(partner[i]), static_cast<std::uint32_t>(counter[i]),
+                      static_cast<EventKind>(kind[i])};
+  return events;
+}
+
+}  // namespace granular

@@ -1,0 +1,54 @@
+#include "granular/progress.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace granular {
+
+Progress::Progress(std::string label, double end_value, std::uint64_t end_collisions, std::string unit)
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      end_value_(end_value),
+      end_collisions_(end_collisions),
+      terminal_(::isatty(STDERR_FILENO)),
+      last_print_(std::chrono::steady_clock::now()) {}
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s)) return "?";
+  char buffer[64];
+  if (s < 120) std::snprintf(buffer, sizeof buffer, "%.0fs", s);
+  else if (s < 7200) std::snprintf(buffer, sizeof buffer, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
+  else std::snprintf(buffer, sizeof buffer, "%.0fh%02.0fm", std::floor(s / 3600), std::fmod(s / 60, 60));
+  return buffer;
+}
+
+void Progress::update(double value, std::uint64_t collisions, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (marks_.empty() || now - marks_.back().when > std::chrono::seconds(1)) marks_.push_back({now, value, collisions});
+  while (marks_.size() > 2 && now - marks_.front().when > std::chrono::seconds(60)) marks_.pop_front();
+  const auto interval = terminal_ ? std::chrono::seconds(1) : std::chrono::seconds(30);
+  if (!force && now - last_print_ < interval) return;
+  last_print_ = now;
+  const Mark& first = marks_.front();
+  const double dt = std::chrono::duration<double>(now - first.when).count();
+  const double rate = dt > 0 ? (collisions - first.collisions) / dt : 0.0;
+  const double speed = dt > 0 ? (value - first.value) / dt : 0.0;
+  double eta = std::numeric_limits<double>::infinity();
+  if (std::isfinite(end_value_) && speed > 0) eta = (end_value_ - value) / speed;
+  if (end_collisions_ != std::numeric_limits<std::uint64_t>::max() && rate > 0)
+    eta = std::min(eta, (end_collisions_ - static_cast<double>(collisions)) / rate);
+  std::fprintf(stderr, "%s%s: %s %.4g%s%s, %.3g collisions, %.3g collisions/s, ETA %s%s", terminal_ ? "\r" : "",
+               label_.c_str(), unit_.c_str(), value, std::isfinite(end_value_) ? " of " : "",
+               std::isfinite(end_value_) ? std::to_string(end_value_).c_str() : "", static_cast<double>(collisions),
+               rate, format_duration(eta).c_str(), terminal_ ? "   " : "\n");
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  if (terminal_) std::fputc('\n', stderr);
+}
+
+}  // namespace granular

@@ -1,0 +1,219 @@
+#include "granular/recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "granular/collision_rules.hpp"
+#include "granular/h5md_io.hpp"
+#include "granular/prediction.hpp"
+
+namespace granular {
+namespace {
+
+const char* const kSeries[] = {"time", "P_top", "P_bottom", "tau_top", "tau_bottom", "ke_translational",
+                               "ke_rotational", "temperature", "Z"};
+
+template <class T>
+void append_columns(std::vector<T>& out, const Eigen::Matrix3Xd& m, int count) {
+  for (int k = 0; k < 3 * count; ++k) out.push_back(static_cast<T>(m.data()[k]));
+}
+
+}  // namespace
+
+Recorder::Recorder(const Scene& scene) : scene_(scene) {
+  for (const char* name : kSeries) series_[name];
+  profile_sum_.assign(static_cast<std::size_t>(scene.profile_bins), 0.0);
+  profile_count_.assign(static_cast<std::size_t>(scene.profile_bins), 0.0);
+}
+
+double Recorder::next_time() const {
+  double t = (samples_ + 1) * scene_.sample_interval;
+  if (snapshots_ < scene_.snapshot_times.size()) t = std::min(t, scene_.snapshot_times[snapshots_]);
+  if (scene_.trajectory_interval) t = std::min(t, frames_ * *scene_.trajectory_interval);
+  return t;
+}
+
+void Recorder::observe(double T, const State& s, const CollisionLog& log) {
+  if (scene_.trajectory_interval && frames_ * *scene_.trajectory_interval <= T) trajectory_frame(T, s);
+  if (snapshots_ < scene_.snapshot_times.size() && scene_.snapshot_times[snapshots_] <= T) snapshot(T, s);
+  if ((samples_ + 1) * scene_.sample_interval <= T) sample(T, s, log);
+}
+
+void Recorder::sample(double T, const State& s, const CollisionLog& log) {
+  ++samples_;
+  const int n = s.grains;
+  const double dt = T - last_time_;
+  double ke = 0, ke_rot = 0, fluct = 0;
+  const double bin_width = scene_.box.z() / scene_.profile_bins;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 v = s.v.col(i);
+    ke += 0.5 * v.squaredNorm();
+    if (scene_.couette()) {
+      const double z = s.position_at(i, T).z();
+      const double u = scene_.walls->speed * (2 * z / scene_.box.z() - 1);
+      fluct += (v - Vec3(u, 0, 0)).squaredNorm();
+      const int b = std::clamp(static_cast<int>(z / bin_width), 0, scene_.profile_bins - 1);
+      profile_sum_[b] += v.x();
+      profile_count_[b] += 1;
+    } else {
+      fluct += v.squaredNorm();
+    }
+  }
+  if (s.has_spin()) {
+    const double inertia = kSolidSphereQ * 0.25 * s.diameter * s.diameter;
+    ke_rot = 0.5 * inertia * s.w.leftCols(n).squaredNorm();
+  }
+  const double temperature = n ? fluct / (3.0 * n) : 0.0;
+  series_["time"].push_back(time_value(T));
+  series_["ke_translational"].push_back(n ? ke / n : 0.0);
+  series_["ke_rotational"].push_back(n ? ke_rot / n : 0.0);
+  series_["temperature"].push_back(temperature);
+  // Momentum per unit area per unit time, in units of P*.
+  const double to_stress = scene_.stress_scale() / (scene_.box.x() * scene_.box.y() * dt);
+  const Vec3 bottom = log.wall_momentum[0] - last_wall_[0], top = log.wall_momentum[1] - last_wall_[1];
+  series_["P_bottom"].push_back(bottom.z() * to_stress);
+  series_["P_top"].push_back(-top.z() * to_stress);
+  series_["tau_bottom"].push_back(-bottom.x() * to_stress);
+  series_["tau_top"].push_back(top.x() * to_stress);
+  // Z = PV/(NkT) = 1 + sum r_ij . dp_i / (3 N kT dt), unit mass.
+  const double dvir = log.virial - last_virial_;
+  series_["Z"].push_back(temperature > 0 && n ? 1 + dvir / (3.0 * n * temperature * dt) : NAN);
+  last_time_ = T;
+  last_virial_ = log.virial;
+  last_wall_ = log.wall_momentum;
+}
+
+void Recorder::snapshot(double T, const State& s) {
+  ++snapshots_;
+  snap_time_.push_back(time_value(T));
+  Eigen::Matrix3Xd r(3, s.grains);
+  for (int i = 0; i < s.grains; ++i) r.col(i) = s.position_at(i, T);
+  append_columns(snap_r_, r, s.grains);
+  append_columns(snap_v_, s.v, s.grains);
+  if (s.has_spin()) append_columns(snap_w_, s.w, s.grains);
+  snap_image_.insert(snap_image_.end(), s.image.data(), s.image.data() + 3 * s.grains);
+}
+
+void Recorder::trajectory_frame(double T, const State& s) {
+  ++frames_;
+  traj_time_.push_back(time_value(T));
+  for (int i = 0; i < s.grains; ++i) {
+    const Vec3 r = s.position_at(i, T);
+    for (int d = 0; d < 3; ++d) traj_r_.push_back(static_cast<float>(r[d] + s.image(d, i) * scene_.box[d]));
+  }
+}
+
+void Recorder::write(const h5::File& f, const State& s, const CollisionLog& log, double T) const {
+  const std::size_t n = static_cast<std::size_t>(s.grains);
+  // Snapshots, then the final state as the last frame (the trajectory is not copied).
+  Recorder last(scene_);
+  last.snap_time_ = snap_time_;
+  last.snap_r_ = snap_r_;
+  last.snap_v_ = snap_v_;
+  last.snap_w_ = snap_w_;
+  last.snap_image_ = snap_image_;
+  last.snapshot(T, s);
+  write_element(f, "/particles/grains/position", last.snap_time_, last.snap_r_, n);
+  write_element(f, "/particles/grains/velocity", last.snap_time_, last.snap_v_, n);
+  if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", last.snap_time_, last.snap_w_, n);
+  write_element(f, "/particles/grains/image", last.snap_time_, last.snap_image_, n);
+  write_boxes(f, scene_);
+  h5::write_attr(f, "/particles/grains", "diameter", scene_.diameter);
+  if (s.walls() > 0) {
+    Eigen::Matrix3Xd rw(3, s.walls());
+    for (int i = 0; i < s.walls(); ++i) rw.col(i) = s.position_at(s.grains + i, T);
+    std::vector<double> pos(rw.data(), rw.data() + rw.size());
+    write_element(f, "/particles/walls/position", {time_value(T)}, pos, static_cast<std::size_t>(s.walls()));
+  }
+  if (!traj_time_.empty()) {
+    h5::write(f, "/trajectory/time", traj_time_);
+    h5::write(f, "/trajectory/position", traj_r_, {traj_time_.size(), n, 3});
+    h5::write_attr(f, "/trajectory/position", "unwrapped", std::int64_t{1});
+  }
+
+  const std::vector<double>& time = series_.at("time");
+  auto observable = [&](const std::string& path, const std::string& name) {
+    h5::write(f, path + "/time", time);
+    h5::write(f, path + "/value", series_.at(name));
+  };
+  observable("/observables/kinetic_energy/translational", "ke_translational");
+  observable("/observables/kinetic_energy/rotational", "ke_rotational");
+  observable("/observables/temperature", "temperature");
+  if (scene_.couette()) {
+    observable("/observables/wall_normal_stress/top", "P_top");
+    observable("/observables/wall_normal_stress/bottom", "P_bottom");
+    observable("/observables/wall_shear_stress/top", "tau_top");
+    observable("/observables/wall_shear_stress/bottom", "tau_bottom");
+    std::vector<double> z, u;
+    const double width = scene_.box.z() / scene_.profile_bins;
+    for (int b = 0; b < scene_.profile_bins; ++b) {
+      z.push_back((b + 0.5) * width);
+      u.push_back(profile_count_[b] > 0 ? profile_sum_[b] / profile_count_[b] : NAN);
+    }
+    h5::write(f, "/observables/velocity_profile/z", z);
+    h5::write(f, "/observables/velocity_profile/u_x", u);
+  } else {
+    observable("/observables/compressibility_factor", "Z");
+  }
+  h5::make_group(f, "/observables");
+  h5::write_attr(f, "/observables", "time_unit", std::string(scene_.has_t_star() ? "t_star" : "s"));
+
+  h5::make_group(f, "/statistics/collisions");
+  h5::write_attr(f, "/statistics/collisions", "total", static_cast<std::int64_t>(log.collisions()));
+  h5::write_attr(f, "/statistics/collisions", "grain_grain", static_cast<std::int64_t>(log.grain_grain));
+  h5::write_attr(f, "/statistics/collisions", "grain_wall", static_cast<std::int64_t>(log.grain_wall));
+  h5::write_attr(f, "/statistics/collisions", "grain_plane", static_cast<std::int64_t>(log.grain_plane));
+  h5::write_attr(f, "/statistics/collisions", "end_time_seconds", T);
+  if (log.record_free_times) {
+    const auto& c = log.free_times.counts;
+    h5::write(f, "/statistics/free_time/edges", FreeTimeHistogram::edges());
+    h5::write(f, "/statistics/free_time/counts", std::vector<std::uint64_t>(c.begin() + 1, c.end() - 1));
+    h5::write_attr(f, "/statistics/free_time/counts", "underflow", static_cast<std::int64_t>(c.front()));
+    h5::write_attr(f, "/statistics/free_time/counts", "overflow", static_cast<std::int64_t>(c.back()));
+    h5::write(f, "/statistics/mean_free_time", std::vector<double>{log.free_times.mean()});
+  }
+  // Collisions per grain per second, whatever the free-time observer did.
+  const double per_grain = n && T > 0 ? (2.0 * log.grain_grain + log.grain_wall + log.grain_plane) / (n * T) : 0.0;
+  h5::write_attr(f, "/statistics/collisions", "rate_per_grain", per_grain);
+}
+
+void Recorder::save(const h5::File& f, const std::string& g) const {
+  for (const auto& [name, values] : series_) h5::write(f, g + "/series/" + name, values);
+  h5::write(f, g + "/counters", std::vector<std::uint64_t>{samples_, snapshots_, frames_});
+  h5::write(f, g + "/last", std::vector<double>{last_time_, last_virial_, last_wall_[0].x(), last_wall_[0].y(),
+                                              last_wall_[0].z(), last_wall_[1].x(), last_wall_[1].y(),
+                                              last_wall_[1].z()});
+  h5::write(f, g + "/profile_sum", profile_sum_);
+  h5::write(f, g + "/profile_count", profile_count_);
+  h5::write(f, g + "/snap_time", snap_time_);
+  h5::write(f, g + "/snap_r", snap_r_);
+  h5::write(f, g + "/snap_v", snap_v_);
+  h5::write(f, g + "/snap_w", snap_w_);
+  h5::write(f, g + "/snap_image", snap_image_);
+  h5::write(f, g + "/traj_time", traj_time_);
+  h5::write(f, g + "/traj_r", traj_r_);
+}
+
+void Recorder::load(const h5::File& f, const std::string& g) {
+  for (auto& [name, values] : series_) values = h5::read<double>(f, g + "/series/" + name);
+  auto counters = h5::read<std::uint64_t>(f, g + "/counters");
+  samples_ = counters.at(0);
+  snapshots_ = counters.at(1);
+  frames_ = counters.at(2);
+  auto last = h5::read<double>(f, g + "/last");
+  last_time_ = last.at(0);
+  last_virial_ = last.at(1);
+  last_wall_[0] = Vec3(last.at(2), last.at(3), last.at(4));
+  last_wall_[1] = Vec3(last.at(5), last.at(6), last.at(7));
+  profile_sum_ = h5::read<double>(f, g + "/profile_sum");
+  profile_count_ = h5::read<double>(f, g + "/profile_count");
+  snap_time_ = h5::read<double>(f, g + "/snap_time");
+  snap_r_ = h5::read<double>(f, g + "/snap_r");
+  snap_v_ = h5::read<double>(f, g + "/snap_v");
+  snap_w_ = h5::read<double>(f, g + "/snap_w");
+  snap_image_ = h5::read<std::int32_t>(f, g + "/snap_image");
+  traj_time_ = h5::read<double>(f, g + "/traj_time");
+  traj_r_ = h5::read<float>(f, g + "/traj_r");
+}
+
+}  // namespace granular

@@ -1,0 +1,139 @@
+#include "granular/shear_run.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "granular/checkpoint.hpp"
+#include "granular/error.hpp"
+#include "granular/h5md_io.hpp"
+#include "granular/progress.hpp"
+#include "granular/rules.hpp"
+
+namespace granular {
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Inelastic collapse: infinitely many collisions in a finite time. Over
+// windows of collisions, the collision rate per unit simulated time is
+// compared with the lowest rate seen; a 1e4-fold rise, or time that no
+// longer advances, is a stall.
+class StallDetector {
+ public:
+  explicit StallDetector(int grains) : window_(std::max<std::uint64_t>(100000, 50ull * grains)) {}
+  // Returns a description of the stall, or an empty string.
+  std::string check(std::uint64_t collisions, double t) {
+    if (collisions < mark_collisions_ + window_) return {};
+    const double dt = t - mark_time_;
+    const double rate = (collisions - mark_collisions_) / dt;
+    std::string stall;
+    if (!(dt > 0)) stall = "simulated time stopped advancing";
+    else if (lowest_rate_ > 0 && rate > 1e4 * lowest_rate_)
+      stall = "collisions per unit time rose " + std::to_string(rate / lowest_rate_) + "-fold";
+    if (dt > 0 && (lowest_rate_ == 0 || rate < lowest_rate_)) lowest_rate_ = rate;
+    mark_collisions_ = collisions;
+    mark_time_ = t;
+    return stall;
+  }
+
+ private:
+  std::uint64_t window_, mark_collisions_ = 0;
+  double mark_time_ = 0, lowest_rate_ = 0;
+};
+
+template <class Rule>
+int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
+  h5::File input = open_input(args.in, "initialise");
+  World world = read_initial_world(scene, input);
+  input.close();
+  State& state = world.state;
+  Engine<Rule> engine(world.geometry, state, rule, scene.collision.tc);
+  engine.log.record_free_times = scene.json["run"]["free_times"].get<bool>();
+  Recorder recorder(scene);
+  const std::string checkpoint = checkpoint_path(args.out);
+  const std::string scene_json = scene.json.dump();
+  double cpu_before = 0;
+  if (args.resume && std::filesystem::exists(checkpoint)) {
+    cpu_before = load_checkpoint(checkpoint, scene_json, engine, state, recorder);
+    std::cerr << "shear " << scene.name << ": resuming at t = " << engine.now() << " s from " << checkpoint << "\n";
+  } else {
+    engine.start(0.0);
+  }
+  const double cpu_start = cpu_seconds();
+  auto cpu_total = [&] { return cpu_before + cpu_seconds() - cpu_start; };
+
+  g_signal = 0;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const double per_unit = scene.seconds_per_t_star();
+  Progress progress("shear " + scene.name, scene.end_time / per_unit, scene.end_collisions,
+                    scene.has_t_star() ? "t*" : "t/s");
+  StallDetector stall(state.grains);
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  const std::uint64_t chunk = 1 << 16;
+
+  while (true) {
+    const double next = recorder.next_time();
+    const double until = std::min(next, scene.end_time);
+    const StopReason reason = engine.run(until, scene.end_collisions, chunk);
+    if (reason == StopReason::Time) {
+      if (until >= next) recorder.observe(until, state, engine.log);
+      if (until >= scene.end_time) break;
+    } else if (reason == StopReason::Collisions) {
+      break;
+    }
+    if (const std::string why = stall.check(engine.log.collisions(), engine.now()); !why.empty()) {
+      std::error_code ec;
+      std::filesystem::remove(checkpoint, ec);
+      throw InputError(scene.file + ": /collision/tc: inelastic collapse at t = " + std::to_string(engine.now()) +
+                       " s (" + why + "); set collision.tc, the TC model's time (e.g. 1e-6 s), to run on");
+    }
+    progress.update(engine.now() / per_unit, engine.log.collisions());
+    const bool due = std::chrono::steady_clock::now() - last_checkpoint >
+                     std::chrono::duration<double>(scene.checkpoint_seconds);
+    if (due || g_signal) {
+      save_checkpoint(checkpoint, scene_json, engine, recorder, cpu_total());
+      last_checkpoint = std::chrono::steady_clock::now();
+      if (g_signal) {
+        progress.finish();
+        std::cerr << "shear " << scene.name << ": stopped by signal " << g_signal << " at t = " << engine.now()
+                  << " s; checkpoint in " << checkpoint << "; run again with --resume to go on\n";
+        return 128 + g_signal;
+      }
+    }
+  }
+  progress.update(engine.now() / per_unit, engine.log.collisions(), true);
+  progress.finish();
+
+  AtomicOutput out(args.out);
+  {
+    h5::File f = h5::File::create(out.temporary());
+    write_provenance(f, scene, "shear", args.in);
+    recorder.write(f, state, engine.log, engine.now());
+    h5::write_attr(f, "/parameters", "cpu_seconds", cpu_total());
+    h5::write_attr(f, "/parameters", "events", static_cast<std::int64_t>(engine.stats.events));
+    h5::write_attr(f, "/parameters", "cell_crossings", static_cast<std::int64_t>(engine.stats.cell_crossings));
+    h5::write_attr(f, "/parameters", "stale_events", static_cast<std::int64_t>(engine.stats.stale));
+  }
+  out.commit();
+  std::error_code ec;
+  std::filesystem::remove(checkpoint, ec);
+  std::cerr << "shear " << scene.name << ": " << engine.log.collisions() << " collisions to t = " << engine.now()
+            << " s in " << cpu_total() << " CPU s (" << engine.log.collisions() / std::max(cpu_total(), 1e-9)
+            << " collisions/s) -> " << args.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_shear(const StageArgs& args, const Scene& scene) {
+  return with_rule(scene, [&](auto rule) { return run_with(args, scene, rule); });
+}
+
+}  // namespace granular
