@@ -113,11 +113,13 @@ NeighbourList nearest_neighbours(const Positions& x, const Box& box, int k) {
   const long n = x.rows();
   if (k < 1 || k >= n) throw std::invalid_argument("neighbours: need 1 <= k < N");
   // A radius that holds about 2k grains at the mean density; grown per grain if short.
-  double extent = 1.0;
+  Eigen::Vector3d span;
   for (int d = 0; d < 3; ++d)
-    extent *= box.periodic[d] ? box.length[d] : std::max(x.col(d).maxCoeff() - x.col(d).minCoeff(), 1e-12);
-  const double r0 = std::cbrt(3.0 * 2.0 * k * extent / (4.0 * std::numbers::pi * static_cast<double>(n)));
-  const double r_cap = shortest_periodic_half(box);
+    span[d] = box.periodic[d] ? box.length[d] : std::max(x.col(d).maxCoeff() - x.col(d).minCoeff(), 1e-12);
+  const double r0 = std::cbrt(3.0 * 2.0 * k * span.prod() / (4.0 * std::numbers::pi * static_cast<double>(n)));
+  // Beyond half a periodic side the search still visits every cell once, so the
+  // nearest image of each grain is found; no separation exceeds |span|.
+  const double r_all = span.norm();
   const CellGrid grid(x, box, r0);
 
   NeighbourList out;
@@ -125,15 +127,14 @@ NeighbourList nearest_neighbours(const Positions& x, const Box& box, int k) {
   out.bond.reserve(static_cast<std::size_t>(n * k));
   std::vector<Candidate> c;
   for (long i = 0; i < n; ++i) {
-    double r = std::min(r0, r_cap);
+    double r = r0;
     for (;;) {
       c.clear();
       grid.for_each_within(i, r, [&](long j, const Eigen::Vector3d& d) {
         c.push_back({d.squaredNorm(), static_cast<int>(j), d});
       });
-      if (static_cast<int>(c.size()) >= k) break;
-      if (r >= r_cap) throw std::invalid_argument("neighbours: fewer than k grains within half the box");
-      r = std::min(1.5 * r, r_cap);
+      if (static_cast<int>(c.size()) >= k || r > r_all) break;
+      r *= 1.5;
     }
     append(out, c, static_cast<std::size_t>(k));
   }

@@ -6,3 +6,10 @@ foreach(t slab_volume rdf neighbours spherical_harmonics wigner3j bond_order cry
     target_include_directories(analysis_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
 endforeach()
+
+# The stages end to end: needs the three programs built first.
+if(TARGET measure-gr AND TARGET measure-order AND TARGET spectra)
+  granular_test(analysis_stages analysis stages_test.cpp)
+  target_include_directories(analysis_stages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(analysis_stages measure-gr measure-order spectra)
+endif()

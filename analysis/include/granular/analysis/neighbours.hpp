@@ -18,8 +18,8 @@ struct NeighbourList {
   long count(long i) const { return offset[static_cast<std::size_t>(i) + 1] - offset[static_cast<std::size_t>(i)]; }
 };
 
-// The k nearest other grains of each grain (ties broken by index). Throws
-// std::invalid_argument if fewer than k lie within half the shortest periodic side.
+// The k nearest other grains of each grain (nearest images, ties broken by
+// index). Throws std::invalid_argument unless 1 <= k < N.
 NeighbourList nearest_neighbours(const Positions& x, const Box& box, int k);
 
 // Every other grain closer than cutoff, sorted by distance.
