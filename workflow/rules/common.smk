@@ -1,0 +1,154 @@
+# Shared helpers: configuration checks, paths, which run feeds which figure.
+
+import json
+
+PY = sys.executable  # the interpreter running snakemake (Debian: /usr/bin/python3)
+SCRIPTS = os.path.join(ROOT, "workflow", "scripts")
+RES = config["results"].rstrip("/")
+BIN = config["bin"].rstrip("/")
+PROFILES = config["profiles"]
+RUNS = config["runs"]
+PROFILE = config["profile"]
+STAGES = ("gr", "order", "spectra")
+
+
+class ConfigError(ValueError):
+    pass
+
+
+def _config_error(msg):
+    raise ConfigError("config/config.yaml: " + msg)
+
+
+if PROFILE not in PROFILES:
+    _config_error(
+        f"profile '{PROFILE}' is not one of the profiles defined under 'profiles': "
+        + ", ".join(sorted(PROFILES))
+    )
+
+
+def scene_dir(profile):
+    return PROFILES[profile]["scenes"].rstrip("/")
+
+
+def scene_file(profile, run):
+    return f"{scene_dir(profile)}/{run}.json"
+
+
+# Every run of the chosen profile must have its scene file, and the scene must
+# satisfy config/scene.schema.json: refuse now, with the file and key, rather
+# than after an hour of simulation.
+def _check_scenes(profile):
+    import jsonschema
+
+    with open(os.path.join(ROOT, "config", "scene.schema.json")) as f:
+        schema = json.load(f)
+    for run in RUNS:
+        path = scene_file(profile, run)
+        if not os.path.exists(path):
+            _config_error(
+                f"profiles.{profile}.scenes = '{scene_dir(profile)}' has no scene '{run}.json' "
+                f"for run '{run}' (listed under 'runs')"
+            )
+        try:
+            with open(path) as f:
+                scene = json.load(f)
+        except json.JSONDecodeError as e:
+            raise ConfigError(f"{path}: not valid JSON: {e}")
+        errors = sorted(jsonschema.Draft7Validator(schema).iter_errors(scene), key=lambda e: list(e.path))
+        if errors:
+            e = errors[0]
+            where = "/" + "/".join(str(p) for p in e.path)
+            raise ConfigError(f"{path}: {where}: {e.message} (config/scene.schema.json)")
+        if scene.get("name") != run:
+            raise ConfigError(f"{path}: /name is '{scene.get('name')}', expected '{run}' (the file's run)")
+
+
+_check_scenes(PROFILE)
+
+
+wildcard_constraints:
+    profile="|".join(sorted(PROFILES)),
+    run="|".join(sorted(RUNS)),
+    stage="init|run",
+
+
+def prog(name):
+    return f"{BIN}/{name}"
+
+
+def run_path(profile, run, name):
+    return f"{RES}/{profile}/{run}/{name}"
+
+
+def has(run, stage):
+    return run in RUNS and stage in RUNS[run]
+
+
+# Figures: name -> the files it reads, as (run, file) pairs; a figure is built
+# by default only when every run it needs is configured with that measurement.
+FIGURES = {
+    "fig01": [("A", "gr.h5"), ("A", "run.h5")],
+    "fig02": [("B", "run.h5")],
+    "fig03": [("B", "run.h5"), ("B", "spectra.h5")],
+    "fig04": [("C", "run.h5"), ("D", "run.h5"), ("B", "run.h5")],
+    "fig05": [("C", "run.h5"), ("C", "spectra.h5")],
+    "fig06": [("E", "run.h5"), ("E", "spectra.h5")],
+    "fig07": [("E", "gr.h5"), ("C", "gr.h5")],
+    "fig08a": [("E", "spectra.h5")],
+    "fig08b": [("E", "spectra.h5")],
+    "fig09": [("E", "order.h5")],
+    "fig10": [("E", "order.h5")],
+    "fig11": [("F", "run.h5"), ("F", "spectra.h5")],
+    "fig12": [("G", "run.h5"), ("G", "spectra.h5")],
+    "wl_table": [("E", "order.h5")],
+}
+
+
+def _available(run, fname):
+    stage = fname.split(".")[0]
+    return run in RUNS and (stage == "run" or stage in RUNS[run])
+
+
+def figure_enabled(fig):
+    return all(_available(r, f) for r, f in FIGURES[fig])
+
+
+def figure_inputs(fig):
+    def inputs(wildcards):
+        return [run_path(wildcards.profile, r, f) for r, f in FIGURES[fig]]
+
+    return inputs
+
+
+def all_figures(profile):
+    out = []
+    for fig in FIGURES:
+        if figure_enabled(fig):
+            out += [f"{RES}/{profile}/figures/{fig}.png", f"{RES}/{profile}/figures/{fig}.pdf"]
+    return out
+
+
+def xdmf_targets(profile):
+    if not config.get("xdmf", True):
+        return []
+    return [run_path(profile, run, "run.xdmf") for run in RUNS]
+
+
+def report_html(profile):
+    return f"{RES}/{profile}/report.html"
+
+
+def analysis_outputs(profile):
+    out = []
+    for run, stages in RUNS.items():
+        out.append(run_path(profile, run, "run.h5"))
+        out += [run_path(profile, run, f"{s}.h5") for s in stages]
+    return out
+
+
+def benchmark_files(profile):
+    out = []
+    for run, stages in RUNS.items():
+        out += [run_path(profile, run, f"benchmarks/{s}.tsv") for s in ["initialise", "shear"] + list(stages)]
+    return out

@@ -1,0 +1,23 @@
+# Figures: one script per figure (workflow/scripts/figNN.py), PNG and PDF.
+# Inputs come from FIGURES in common.smk; every script is called the same way:
+#   figNN.py --in FILE... --png OUT.png --pdf OUT.pdf
+
+
+def _figure_rule_inputs(wildcards):
+    return figure_inputs(wildcards.fig)(wildcards)
+
+
+rule figure:
+    input:
+        data=_figure_rule_inputs,
+        script=f"{SCRIPTS}/{{fig}}.py",
+        style=f"{SCRIPTS}/style.py",
+    output:
+        png=f"{RES}/{{profile}}/figures/{{fig}}.png",
+        pdf=f"{RES}/{{profile}}/figures/{{fig}}.pdf",
+    log:
+        f"{RES}/{{profile}}/logs/figures/{{fig}}.log",
+    wildcard_constraints:
+        fig="|".join(FIGURES),
+    shell:
+        "MPLBACKEND=Agg {PY} {input.script} --in {input.data} --png {output.png} --pdf {output.pdf} > {log} 2>&1"

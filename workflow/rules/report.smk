@@ -1,0 +1,21 @@
+# The report: every figure embedded, the paper's numbers beside ours, run costs, provenance.
+
+
+rule report:
+    input:
+        figures=lambda wc: all_figures(wc.profile),
+        data=lambda wc: analysis_outputs(wc.profile),
+        benchmarks=lambda wc: benchmark_files(wc.profile),
+        scenes=lambda wc: [scene_file(wc.profile, r) for r in RUNS],
+        script=f"{SCRIPTS}/report.py",
+        claims=f"{ROOT}/workflow/claims.yaml",
+    output:
+        f"{RES}/{{profile}}/report.html",
+    log:
+        f"{RES}/{{profile}}/logs/report.log",
+    params:
+        runs=" ".join(RUNS),
+        root=f"{RES}/{{profile}}",
+    shell:
+        "MPLBACKEND=Agg {PY} {input.script} --profile {wildcards.profile} --root {params.root} "
+        "--runs {params.runs} --claims {input.claims} --out {output} > {log} 2>&1"

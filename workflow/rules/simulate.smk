@@ -1,0 +1,64 @@
+# Simulation: scene JSON -> initialise -> init.h5 -> shear -> run.h5
+
+
+def _scene(wildcards):
+    return scene_file(wildcards.profile, wildcards.run)
+
+
+def _paper(wildcards):
+    return wildcards.profile == "paper"
+
+
+rule initialise:
+    input:
+        scene=_scene,
+    output:
+        f"{RES}/{{profile}}/{{run}}/init.h5",
+    log:
+        f"{RES}/{{profile}}/{{run}}/logs/initialise.log",
+    benchmark:
+        f"{RES}/{{profile}}/{{run}}/benchmarks/initialise.tsv"
+    params:
+        prog=prog("initialise"),
+    threads: config.get("threads", 1)
+    resources:
+        runtime=lambda wc: 240 if _paper(wc) else 20,
+        mem_mb=2000,
+    shell:
+        "{params.prog} --config {input.scene} --out {output} > {log} 2>&1"
+
+
+# A killed shear leaves <run.h5>.checkpoint (every run.checkpoint_seconds and
+# on SIGTERM); the next attempt resumes from it. A checkpoint of another scene
+# (the scene was edited meanwhile) is refused by shear with exit 2: start again.
+rule shear:
+    input:
+        scene=_scene,
+        init=f"{RES}/{{profile}}/{{run}}/init.h5",
+    output:
+        f"{RES}/{{profile}}/{{run}}/run.h5",
+    log:
+        f"{RES}/{{profile}}/{{run}}/logs/shear.log",
+    benchmark:
+        f"{RES}/{{profile}}/{{run}}/benchmarks/shear.tsv"
+    params:
+        prog=prog("shear"),
+    threads: config.get("threads", 1)
+    resources:
+        runtime=lambda wc: 7 * 24 * 60 if _paper(wc) else 30,
+        mem_mb=lambda wc: 8000 if _paper(wc) else 2000,
+    shell:
+        """
+        ckpt={output}.checkpoint
+        : > {log}
+        if [ -e "$ckpt" ]; then
+            echo "workflow: resuming from $ckpt" >> {log}
+            rc=0
+            {params.prog} --config {input.scene} --in {input.init} --out {output} --resume >> {log} 2>&1 || rc=$?
+            if [ $rc -eq 0 ]; then exit 0; fi
+            if [ $rc -ne 2 ]; then exit $rc; fi
+            echo "workflow: the checkpoint was refused (exit 2); starting again" >> {log}
+            rm -f "$ckpt"
+        fi
+        {params.prog} --config {input.scene} --in {input.init} --out {output} >> {log} 2>&1
+        """

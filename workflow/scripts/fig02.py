@@ -1,0 +1,34 @@
+#!/usr/bin/env python3
+"""Fig 2: probability that a particle survives a time t_c without a collision, run B, from the
+histogram of per-particle free times. Paper: mean free time about 0.015 s; few free times below 1e-3 s.
+
+Inputs: B/run.h5"""
+import numpy as np
+
+import h5run
+import style
+
+a = style.args(__doc__, 1)
+f = h5run.open_h5(a.inputs[0])
+edges = f["/statistics/free_time/edges"][()]
+counts = f["/statistics/free_time/counts"][()].astype(float)
+total = counts.sum()
+# S(t_c) = P(free time > t_c), at the bin edges
+surv = 1.0 - np.concatenate([[0.0], np.cumsum(counts)]) / total
+mft = float(np.ravel(f["/statistics/mean_free_time"][()])[0])
+fig, ax = style.figure()
+keep = surv > 0
+ax.semilogx(edges[keep], surv[keep], "k-", lw=1.2, label="run B")
+ax.axvline(mft, color="tab:blue", ls="--", lw=0.8, label=f"mean free time {mft:.3g} s")
+ax.axvline(0.015, color="tab:orange", ls=":", lw=0.8, label="paper mean free time 0.015 s")
+ax.axvline(1e-3, color="0.5", ls="-.", lw=0.7)
+below = float(np.interp(np.log10(1e-3), np.log10(edges), 1 - surv))
+ax.text(1.1e-3, 0.05, f"{100 * below:.1f} % of free times < 1e-3 s", fontsize=8, color="0.3")
+ax.set_xlabel("t_c (s)")
+ax.set_ylabel("survival probability P(free time > t_c)")
+ax.set_ylim(0, 1.02)
+lo = edges[np.argmax(counts > 0)]
+ax.set_xlim(max(lo / 2, edges[0]), edges[keep][-1] * 2)
+ax.set_title(style.run_label(f))
+ax.legend(loc="upper right", frameon=False)
+style.save(fig, a, f"{int(total)} free times (every grain, every collision)")

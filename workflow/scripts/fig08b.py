@@ -1,0 +1,27 @@
+#!/usr/bin/env python3
+"""Fig 8b: short-time Fourier transform of P* of run E over 50 < t* < 150, 4 < f < 30 Hz:
+long-lived frequencies.
+
+Inputs: E/spectra.h5"""
+import numpy as np
+
+import h5run
+import style
+
+a = style.args(__doc__, 1)
+f = h5run.open_h5(a.inputs[0])
+g = f["/stft"]
+t, fr, M = g["time_star"][()], g["frequency_hz"][()], g["magnitude"][()]
+if M.shape != (len(t), len(fr)):
+    M = M.T
+fig, ax = style.figure()
+# colour scale clipped at the 99th percentile: a start-up transient would wash out the rest
+pc = ax.pcolormesh(t, fr, M.T, shading="nearest", cmap="viridis", vmax=np.percentile(M, 99))
+cb = fig.colorbar(pc, ax=ax)
+cb.set_label("|STFT| of P* (amplitude)")
+ax.set_xlabel("t* (segment centre)")
+ax.set_ylabel("f (Hz)")
+ax.set_title("run E: short-time Fourier transform of P*")
+at = h5run.attrs(g)
+style.save(fig, a, f"Hamming segments of {at.get('segment_samples')} samples, hop {at.get('hop_samples')}; "
+           f"{t[0]:.3g}-{t[-1]:.3g} t* (paper: 50-150), {fr[0]:.3g}-{fr[-1]:.3g} Hz")

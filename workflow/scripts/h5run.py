@@ -1,0 +1,116 @@
+"""Readers for the stage outputs (run.h5, gr.h5, order.h5, spectra.h5).
+
+Plain h5py; every function takes an open h5py.File or a path. Shared by the
+figure scripts, the exports and the report so that each HDF5 path of the
+contract (docs/FORMAT.md, design/ARCHITECTURE.md) is spelled in one place.
+"""
+
+import json
+
+import h5py
+import numpy as np
+
+
+def open_h5(path):
+    return h5py.File(path, "r")
+
+
+def _str(v):
+    if isinstance(v, bytes):
+        return v.decode()
+    if isinstance(v, np.ndarray) and v.dtype.kind in "SO":
+        return _str(v.item())
+    return v
+
+
+def scene(f):
+    """The scene after defaults, as recorded by the stage that wrote f."""
+    s = _str(f["/parameters"].attrs["scene_json"])
+    # Some writers wrap the JSON in a bytes repr: b'...'
+    if s.startswith("b'") and s.endswith("'"):
+        s = s[2:-1]
+    return json.loads(s)
+
+
+def parameters(f):
+    return {k: _str(v) for k, v in f["/parameters"].attrs.items() if k != "scene_json"}
+
+
+def attrs(obj):
+    return {k: _str(v) for k, v in obj.attrs.items()}
+
+
+def stress(f, wall="top", kind="wall_normal_stress"):
+    """(t, P) of one wall, or of the mean of both walls for wall='mean'."""
+    if wall == "mean":
+        t, top = stress(f, "top", kind)
+        _, bottom = stress(f, "bottom", kind)
+        n = min(len(top), len(bottom))
+        return t[:n], 0.5 * (top[:n] + bottom[:n])
+    g = f[f"/observables/{kind}/{wall}"]
+    return g["time"][()], g["value"][()]
+
+
+def diameter(f):
+    return float(f["/particles/grains"].attrs["diameter"])
+
+
+def box(f):
+    return f["/particles/grains/box/edges"][()]
+
+
+def frames(f, name="position"):
+    g = f[f"/particles/grains/{name}"]
+    return g["time"][()], g["value"]
+
+
+def is_couette(sc):
+    return sc["geometry"]["kind"] == "couette"
+
+
+def seconds_per_time_unit(sc):
+    """Seconds per unit of the files' time axis: Lz / U for Couette scenes, 1 otherwise."""
+    if is_couette(sc):
+        return sc["geometry"]["box"][2] / sc["geometry"]["walls"]["speed"]
+    return 1.0
+
+
+def clip_window(window, t0, t1, min_fraction=0.2):
+    """A [lo, hi] window clipped to the data's range [t0, t1].
+
+    A window that lies wholly or mostly outside the data (a paper window on a
+    short reduced run) is mapped onto the data by the same fractions of the
+    paper's 250 t*-long run, so that e.g. 150 <= t* <= 165 of 250 becomes
+    0.6 to 0.66 of the run. Returns (lo, hi, clipped_flag)."""
+    lo, hi = float(window[0]), float(window[1])
+    a, b = max(lo, t0), min(hi, t1)
+    if b - a >= min_fraction * (hi - lo):
+        return a, b, (a, b) != (lo, hi)
+    span = 250.0
+    return t0 + (t1 - t0) * lo / span, t0 + (t1 - t0) * min(hi, span) / span, True
+
+
+def block_error(x, nblocks=10):
+    """Standard error of the mean of a correlated series by block averaging."""
+    x = np.asarray(x, dtype=float)
+    n = len(x) // nblocks
+    if n < 1:
+        return float("nan")
+    b = x[: n * nblocks].reshape(nblocks, n).mean(axis=1)
+    return float(b.std(ddof=1) / np.sqrt(nblocks))
+
+
+def skewness(x):
+    x = np.asarray(x, dtype=float)
+    d = x - x.mean()
+    m2 = np.mean(d**2)
+    return float(np.mean(d**3) / m2**1.5) if m2 > 0 else float("nan")
+
+
+def block_skewness_error(x, nblocks=10):
+    x = np.asarray(x, dtype=float)
+    n = len(x) // nblocks
+    if n < 3:
+        return float("nan")
+    s = [skewness(b) for b in x[: n * nblocks].reshape(nblocks, n)]
+    return float(np.std(s, ddof=1) / np.sqrt(nblocks))

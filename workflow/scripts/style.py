@@ -1,0 +1,152 @@
+"""Shared look of every figure, and the command line every figure script takes.
+
+    figNN.py --in FILE [FILE ...] --png OUT.png --pdf OUT.pdf
+
+Files are given in the order of FIGURES in workflow/rules/common.smk.
+"""
+
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(__file__))
+import h5run  # noqa: E402,F401
+
+WIDTH, HEIGHT = 6.4, 4.4
+COLORS = {"A": "#444444", "B": "#1f77b4", "C": "#d62728", "D": "#2ca02c", "E": "#9467bd", "F": "#8c564b", "G": "#e377c2"}
+
+plt.rcParams.update(
+    {
+        "figure.figsize": (WIDTH, HEIGHT),
+        "figure.dpi": 100,
+        "savefig.dpi": 150,
+        "font.size": 10,
+        "axes.labelsize": 11,
+        "axes.titlesize": 11,
+        "legend.fontsize": 9,
+        "xtick.direction": "in",
+        "ytick.direction": "in",
+        "xtick.top": True,
+        "ytick.right": True,
+        "axes.grid": False,
+        "lines.linewidth": 1.0,
+        "pdf.fonttype": 42,
+    }
+)
+
+
+def args(doc, n_in=None):
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--in", dest="inputs", nargs="+", required=True)
+    ap.add_argument("--png", required=True)
+    ap.add_argument("--pdf", required=True)
+    a = ap.parse_args()
+    if n_in is not None and len(a.inputs) != n_in:
+        ap.error(f"expected {n_in} input files, got {len(a.inputs)}")
+    return a
+
+
+def figure(**kw):
+    return plt.subplots(**kw)
+
+
+def save(fig, a, note=None):
+    """Save PNG and PDF; `note` (e.g. windows clipped on a reduced run) goes bottom-left."""
+    if note:
+        fig.text(0.01, 0.005, note, fontsize=7, color="0.4", ha="left", va="bottom")
+    for path in (a.png, a.pdf):
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)
+
+
+def run_label(f):
+    """'run E (1074 grains, phi 0.6, e 0.93, smooth)' from a file's recorded scene."""
+    sc = h5run.scene(f)
+    c = sc.get("collision", {})
+    mu = c.get("friction", 0.0) or 0.0
+    rough = "smooth" if mu == 0 else f"mu {mu:g}, beta0 {c.get('beta0')}"
+    v0 = f", V0 {c['V0']:g}" if c.get("V0") else ""
+    return (
+        f"run {sc['name']} ({sc['grains']['count']} grains, phi {sc['grains']['solid_fraction']:g}, "
+        f"e {c.get('restitution', 1.0):g}, {rough}{v0})"
+    )
+
+
+def short_label(f):
+    """'C: phi 0.565, e 0.93, smooth'"""
+    sc = h5run.scene(f)
+    c = sc.get("collision", {})
+    mu = c.get("friction", 0.0) or 0.0
+    rough = "smooth" if mu == 0 else f"mu {mu:g}"
+    return f"{sc['name']}: phi {sc['grains']['solid_fraction']:g}, e {c.get('restitution', 1.0):g}, {rough}"
+
+
+def inset(ax, bounds):
+    """An inset axes at [x0, y0, w, h] in axes fractions."""
+    return ax.inset_axes(bounds)
+
+
+def pstar_series(f, wall="top"):
+    t, p = h5run.stress(f, wall)
+    return t, p
+
+
+def pdf_of(spec):
+    g = spec["/pdf"]
+    return g["P_star"][()], g["density"][()], h5run.attrs(g)
+
+
+def pstar_figure(run_file, spectra_file, a, paper_window, every=1, paper_mean=None, title=None, inset_loc=None):
+    """P* against t* of one run with the PDF over the spectra window as an inset.
+
+    paper_window is the paper's inset window (for the caption); the PDF itself
+    is the spectra stage's, over the scene's analysis.spectra.window."""
+    f = h5run.open_h5(run_file)
+    s = h5run.open_h5(spectra_file)
+    x, dens, pa = pdf_of(s)
+    wall = pa.get("wall", "top")
+    t, p = pstar_series(f, wall)
+    w = [float(v) for v in pa.get("window_t_star", [t[0], t[-1]])]
+    # The paper thins Fig 6 to every 20th of ~50000 samples; a short run keeps
+    # the same number of plotted points at most (all of them when fewer).
+    every = max(1, min(every, len(t) // 2500))
+    fig, ax = figure()
+    ax.plot(t[::every], p[::every], color=COLORS.get(h5run.scene(f)["name"], "k"), lw=0.6)
+    ax.axvspan(w[0], w[1], color="0.92", zorder=-1, lw=0)
+    ax.axhline(pa["mean"], color="k", ls=":", lw=0.8, label=f"mean over window {pa['mean']:.3g}")
+    if paper_mean is not None:
+        ax.axhline(paper_mean, color="tab:orange", ls="--", lw=0.8, label=f"paper mean {paper_mean:g}")
+    ax.set_xlabel("t*")
+    ax.set_ylabel(f"P* ({wall} wall)")
+    ax.set_xlim(t[0], t[-1])
+    inw = (t >= w[0]) & (t <= w[1])
+    top = np.percentile(p[inw] if inw.any() else p, 99.8) * 1.8
+    ax.set_ylim(0, top)
+    ax.set_title(title or run_label(f))
+    ax.legend(loc="upper left", frameon=False)
+    if p.max() > top:
+        ax.text(0.01, 0.80, f"start-up transient clipped (max {p.max():.3g})", transform=ax.transAxes, fontsize=7, color="0.4")
+    ins = inset(ax, inset_loc or [0.62, 0.58, 0.35, 0.38])
+    ins.plot(x, dens, "k-", lw=0.9)
+    ins.axvline(pa["mean"], color="k", ls=":", lw=0.7)
+    ins.set_xlabel("P*", fontsize=8, labelpad=1)
+    ins.set_ylabel("PDF", fontsize=8, labelpad=1)
+    ins.tick_params(labelsize=7)
+    ins.text(0.97, 0.95, f"{w[0]:g} < t* < {w[1]:g}\nskewness {pa['skewness']:.2f}", fontsize=7,
+             transform=ins.transAxes, ha="right", va="top")
+    note = None
+    if [float(paper_window[0]), float(paper_window[1])] != w:
+        note = (
+            f"PDF window {w[0]:g}-{w[1]:g} t* (the scene's analysis.spectra.window; "
+            f"paper: {paper_window[0]:g}-{paper_window[1]:g}); shaded on the trace"
+        )
+    if every > 1:
+        note = (note + "; " if note else "") + f"every {every}th point plotted"
+    save(fig, a, note)
