@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   return run_stage(argc, argv, spec, [](const StageArgs& args, const Scene& scene) {
     const h5::File in = open_input(args.in, "shear");
     const auto& cfg = analysis_section(scene, "gr");
-    const auto [lo, hi] = window_seconds(scene, cfg["window"], "/analysis/gr/window");
+    const auto [lo, hi] = window_of(scene, cfg["window"], "/analysis/gr/window");
     const H5mdFrames frames(in, layout::snapshots);
     const std::vector<long> use = frames.within(lo, hi);
     if (use.empty())
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
       h5::write(f, "/rdf/g", r.g);
       h5::write(f, "/rdf/mean_count", r.mean_count);
       std::vector<double> times;
-      for (long k : use) times.push_back(frames.time()[static_cast<std::size_t>(k)] / seconds_per_unit(scene));
+      for (long k : use) times.push_back(frames.time()[static_cast<std::size_t>(k)]);
       h5::write(f, "/rdf/frame_time", times);
       h5::write_attr(f, "/rdf", "time_unit", time_unit(scene));
       h5::write_attr(f, "/rdf", "frames", static_cast<std::int64_t>(r.frames));

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   return run_stage(argc, argv, spec, [](const StageArgs& args, const Scene& scene) {
     const h5::File in = open_input(args.in, "shear");
     const auto& cfg = analysis_section(scene, "order");
-    const auto [lo, hi] = window_seconds(scene, cfg["window"], "/analysis/order/window");
+    const auto [lo, hi] = window_of(scene, cfg["window"], "/analysis/order/window");
     const OrderAnalysis analyse(options_of(scene, cfg));
     const Box box = box_of(scene);
 
@@ -56,9 +56,7 @@ int main(int argc, char** argv) {
     for (long k : use) order.add(snaps.time()[static_cast<std::size_t>(k)], snaps.read(k), box);
 
     // Displacements from the trajectory: classes at each origin from its own frame.
-    const H5mdFrames traj(in, layout::trajectory(in));
-    const MsdSummary msd = measure_msd(traj, layout::images_for(in, traj.element()), in, analyse, scene, box,
-                                       lo, hi, cfg["msd_origins"].get<int>());
+    const MsdSummary msd = measure_msd(in, analyse, scene, box, lo, hi, cfg["msd_origins"].get<int>());
 
     AtomicOutput out(args.out);
     {

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
                        " samples; expected 8 up to the stft_window's " + std::to_string(q.value.size()));
     const int hop = std::max(1, segment / 8);  // 87.5 % overlap: smooth in time
     const double seconds = scene.seconds_per_t_star();
-    const Stft st = stft(q.value, fs, segment, hop, q.time.front() * seconds);
+    const Stft st = stft(q.value, fs, segment, hop, q.time.front() * seconds);  // times in s
     const auto sband = band("stft_band");
 
     AtomicOutput out(args.out);

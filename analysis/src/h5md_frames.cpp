@@ -8,16 +8,17 @@
 
 namespace granular::analysis {
 
-H5mdFrames::H5mdFrames(const h5::File& file, std::string element) : file_(file), element_(std::move(element)) {
-  const std::string value = element_ + "/value";
-  if (!file.exists(value) || !file.exists(element_ + "/time"))
-    throw InputError(file.path() + ": " + element_ + ": missing (expected an H5MD element with time and value)");
+H5mdFrames::H5mdFrames(const h5::File& file, std::string element, const std::string& value, const std::string& time)
+    : file_(file), element_(std::move(element)), value_(value) {
+  if (!file.exists(value) || !file.exists(time))
+    throw InputError(file.path() + ": " + element_ + ": missing " + (file.exists(value) ? time : value) +
+                     " (expected frames x N x 3 positions and their times)");
   const h5::Dims dims = h5::shape(file, value);
   if (dims.size() != 3 || dims[2] != 3)
     throw InputError(file.path() + ": " + value + ": expected frames x N x 3");
-  time_ = h5::read<double>(file, element_ + "/time");
+  time_ = h5::read<double>(file, time);
   if (time_.size() != dims[0])
-    throw InputError(file.path() + ": " + element_ + "/time: " + std::to_string(time_.size()) +
+    throw InputError(file.path() + ": " + time + ": " + std::to_string(time_.size()) +
                      " times for " + std::to_string(dims[0]) + " frames");
   particles_ = static_cast<long>(dims[1]);
   dataset_ = H5Dopen2(file.id(), value.c_str(), H5P_DEFAULT);
@@ -40,7 +41,7 @@ void H5mdFrames::read_block(long frame, int component, double* out) const {
   const herr_t status = H5Dread(dataset_, H5T_NATIVE_DOUBLE, memory, space_, H5P_DEFAULT, out);
   H5Sclose(memory);
   if (status < 0)
-    throw InputError(file_.path() + ": " + element_ + "/value: cannot read frame " + std::to_string(frame));
+    throw InputError(file_.path() + ": " + value_ + ": cannot read frame " + std::to_string(frame));
 }
 
 Positions H5mdFrames::read(long frame) const {

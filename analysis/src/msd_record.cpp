@@ -7,7 +7,6 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <memory>
 
 namespace granular::analysis {
 namespace {
@@ -35,11 +34,16 @@ long pick_path_grain(const std::vector<std::vector<int>>& classes, const Eigen::
 
 }  // namespace
 
-MsdSummary measure_msd(const H5mdFrames& traj, const std::string& image_element, const h5::File& run,
-                       const OrderAnalysis& analyse, const Scene& scene, const Box& box, double lo, double hi,
-                       int origin_count) {
+MsdSummary measure_msd(const h5::File& run, const OrderAnalysis& analyse, const Scene& scene, const Box& box,
+                       double lo, double hi, int origin_count) {
   MsdSummary m;
-  m.element = traj.element();
+  m.element = layout::trajectory_position;
+  if (!run.exists(layout::trajectory_position)) {
+    std::cerr << "measure-order: " << run.path() << ": no " << layout::trajectory_position
+              << "; no mean square displacement (set run.trajectory)\n";
+    return m;
+  }
+  const H5mdFrames traj(run, "trajectory", layout::trajectory_position, layout::trajectory_time);
   const std::vector<long> use = traj.within(lo, hi);
   m.frames = static_cast<long>(use.size());
   if (m.frames < 3) {
@@ -74,27 +78,15 @@ MsdSummary measure_msd(const H5mdFrames& traj, const std::string& image_element,
   }
   m.path_grain = pick_path_grain(classes, z_first);
 
-  // One pass over the window: Z* = z / sigma (unwrapped along a periodic z), and the path.
-  const long grains = traj.particles();
-  std::unique_ptr<H5mdFrames> images;
-  if (box.periodic[2] && !image_element.empty()) images = std::make_unique<H5mdFrames>(run, image_element);
-  Eigen::MatrixXd z(frames, grains);
-  Eigen::Vector3d previous = Eigen::Vector3d::Zero(), shift = Eigen::Vector3d::Zero();
+  // One pass over the window: Z* = z / sigma (the trajectory is unwrapped), and the path.
+  Eigen::MatrixXd z(frames, traj.particles());
   for (int k = 0; k < frames; ++k) {
     const long frame = use[static_cast<std::size_t>(k)];
     const Positions x = traj.read(frame);
-    Eigen::VectorXd zk = x.col(2);
-    if (images) zk += images->read_component(frame, 2) * box.length.z();
-    z.row(k) = (zk / scene.diameter).transpose();
+    z.row(k) = (x.col(2) / scene.diameter).transpose();
     if (m.path_grain >= 0) {
-      const Eigen::Vector3d p = x.row(m.path_grain).transpose();
-      // Unwrap by continuity: between trajectory frames a grain moves far less than half a side.
-      if (k > 0)
-        for (int d = 0; d < 3; ++d)
-          if (box.periodic[d]) shift[d] -= box.length[d] * std::round((p[d] - previous[d]) / box.length[d]);
-      previous = p;
-      const Eigen::Vector3d q = p + shift;
-      m.path.insert(m.path.end(), {q.x(), q.y(), q.z()});
+      const auto p = x.row(m.path_grain);
+      m.path.insert(m.path.end(), {p(0), p(1), p(2)});
       m.path_time.push_back(t[static_cast<std::size_t>(frame)]);
     }
   }
@@ -109,27 +101,21 @@ MsdSummary measure_msd(const H5mdFrames& traj, const std::string& image_element,
 }
 
 void write_msd(const h5::File& f, const MsdSummary& m, const Scene& scene) {
-  const double unit = seconds_per_unit(scene);
-  auto scaled = [&](const std::vector<double>& v) {
-    std::vector<double> out;
-    for (double s : v) out.push_back(s / unit);
-    return out;
-  };
-  h5::write(f, "/msd/tau_star", scaled(m.tau));
+  h5::write(f, "/msd/tau_star", m.tau);
   h5::write(f, "/msd/crystal", m.crystal);
   h5::write(f, "/msd/fluid", m.fluid);
   h5::write(f, "/msd/samples_crystal", std::vector<std::int64_t>(m.crystal_samples.begin(), m.crystal_samples.end()));
   h5::write(f, "/msd/samples_fluid", std::vector<std::int64_t>(m.fluid_samples.begin(), m.fluid_samples.end()));
-  h5::write(f, "/msd/origin_time", scaled(m.origins));
+  h5::write(f, "/msd/origin_time", m.origins);
   h5::write(f, "/msd/origin_crystalline_fraction", m.origin_crystalline_fraction);
   h5::write_attr(f, "/msd", "element", m.element);
   h5::write_attr(f, "/msd", "frames", static_cast<std::int64_t>(m.frames));
   h5::write_attr(f, "/msd", "definition", std::string("<(z(t0+tau) - z(t0))^2> / sigma^2, class at t0"));
   h5::write_attr(f, "/msd", "time_unit", time_unit(scene));
-  h5::write(f, "/path/time", scaled(m.path_time));
+  h5::write(f, "/path/time", m.path_time);
   h5::write(f, "/path/position", m.path, {static_cast<hsize_t>(m.path_time.size()), 3});
   h5::write_attr(f, "/path", "grain", static_cast<std::int64_t>(m.path_grain));
-  h5::write_attr(f, "/path", "unwrapped", std::string("x and y by continuity between trajectory frames"));
+  h5::write_attr(f, "/path", "unwrapped", std::string("as in the trajectory: across the periodic sides"));
 }
 
 }  // namespace granular::analysis

@@ -59,7 +59,6 @@ void OrderAccumulator::write(const h5::File& f) const {
   const BondOrder& order = analyse_.bond_order();
   const auto frames = static_cast<hsize_t>(time_.size());
   const auto nl = static_cast<hsize_t>(order.l().size());
-  const double unit = seconds_per_unit(scene_);
 
   // The crystal region over all analysed snapshots: q_lm pooled over its bonds.
   const Eigen::VectorXcd qc = bonds_crystal_ ? Eigen::VectorXcd(pooled_crystal_ / bonds_crystal_) : pooled_crystal_;
@@ -75,8 +74,7 @@ void OrderAccumulator::write(const h5::File& f) const {
   write_invariants(f, "/order/all", order.invariants(qa));
   h5::write_attr(f, "/order/all", "bonds", static_cast<std::int64_t>(bonds_all_));
 
-  std::vector<double> t;
-  for (double s : time_) t.push_back(s / unit);
+  const std::vector<double>& t = time_;
   h5::write(f, "/order/time", t);
   h5::write_attr(f, "/order/time", "unit", time_unit(scene_));
   h5::write(f, "/order/crystalline", crystalline_, {frames, static_cast<hsize_t>(grains_)}, true);

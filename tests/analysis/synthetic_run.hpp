@@ -1,6 +1,6 @@
 #pragma once
-// A run.h5 made by the tests in shear's layout (docs/FORMAT.md, and
-// analysis/src/run_layout.cpp for the paths the measure stages read), with
+// A run.h5 made by the tests in shear's layout (engine/src/recorder.cpp; the
+// paths the measure stages read are in analysis/.../run_layout.hpp), with
 // contents whose answers are known: an fcc crystal under a random gas, a gas
 // that random-walks in z over a still crystal, and a wall stress with a line.
 #include "granular/h5.hpp"
@@ -77,7 +77,8 @@ struct SyntheticRun {
     const std::string scene_path = (dir / "scene.json").string();
     std::ofstream(scene_path) << scene_json(kind).dump(2);
     const Scene scene = load_scene(scene_path);
-    const double unit = kind == "couette" ? seconds_per_t_star() : 1.0 / 250.0;
+    // Every time in run.h5 is t* (seconds in a periodic scene).
+    const double unit = kind == "couette" ? 1.0 : 1.0 / 250.0;
 
     const h5::File f = h5::File::create((dir / "run.h5").string());
     write_provenance(f, scene, "shear", "");
@@ -89,7 +90,8 @@ struct SyntheticRun {
     }
     write_element(f, "/particles/grains/position", snap_times, flat(snaps), static_cast<std::size_t>(grains()));
 
-    // Trajectory, t* 100..110 every 0.05: the crystal still, the gas random-walking in z.
+    // Trajectory, t* 100..110 every 0.05, unwrapped floats: the crystal still,
+    // the gas random-walking in z.
     std::mt19937_64 rng(7);
     std::normal_distribution<double> step(0.0, 0.05 * sigma);
     Positions x = configuration(200);
@@ -100,7 +102,11 @@ struct SyntheticRun {
       traj_times.push_back((100.0 + 0.05 * k) * unit);
       for (long i = crystal; i < grains(); ++i) x(i, 2) += step(rng);
     }
-    write_element(f, "/particles/trajectory/position", traj_times, flat(traj), static_cast<std::size_t>(grains()));
+    const std::vector<double> all = flat(traj);
+    h5::write(f, "/trajectory/time", traj_times);
+    h5::write(f, "/trajectory/position", std::vector<float>(all.begin(), all.end()),
+              {traj_times.size(), static_cast<hsize_t>(grains()), 3});
+    h5::write_attr(f, "/trajectory/position", "unwrapped", std::int64_t{1});
 
     // Wall stress: a line at line_hz on noise, sampled every 0.005 t*.
     std::normal_distribution<double> noise(0.0, 1.0);

@@ -1,6 +1,7 @@
 #pragma once
-// Reads an H5MD time-dependent element ({step, time, value}, value frames x N x 3)
-// one frame at a time (hyperslabs), so a long trajectory never sits in memory whole.
+// Reads frames x N x 3 positions one frame at a time (hyperslabs), so a long
+// trajectory never sits in memory whole: an H5MD element ({step, time, value})
+// or any pair of time and value datasets (shear's /trajectory).
 #include "granular/analysis/geometry.hpp"
 #include "granular/h5.hpp"
 
@@ -11,9 +12,12 @@ namespace granular::analysis {
 
 class H5mdFrames {
  public:
-  // element: e.g. "/particles/grains/position". Throws InputError if it is
-  // missing or not frames x N x 3.
-  H5mdFrames(const h5::File& file, std::string element);
+  // value: frames x N x 3, time: one per frame. Throws InputError if either is
+  // missing or the shapes disagree. `element` names them in messages.
+  H5mdFrames(const h5::File& file, std::string element, const std::string& value, const std::string& time);
+  // An H5MD element, e.g. "/particles/grains/position".
+  H5mdFrames(const h5::File& file, const std::string& element)
+      : H5mdFrames(file, element, element + "/value", element + "/time") {}
   H5mdFrames(const H5mdFrames&) = delete;
   H5mdFrames& operator=(const H5mdFrames&) = delete;
   ~H5mdFrames();
@@ -35,7 +39,7 @@ class H5mdFrames {
   void read_block(long frame, int component, double* out) const;
 
   const h5::File& file_;
-  std::string element_;
+  std::string element_, value_;
   std::vector<double> time_;
   long particles_ = 0;
   hid_t dataset_ = -1, space_ = -1;

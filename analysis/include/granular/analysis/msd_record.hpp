@@ -15,21 +15,20 @@ namespace granular::analysis {
 struct MsdSummary {
   std::string element;              // the trajectory element read
   long frames = 0;                  // trajectory frames in the window
-  std::vector<double> tau;          // seconds
+  std::vector<double> tau;          // t* (seconds in periodic scenes)
   std::vector<double> crystal, fluid;
   std::vector<long> crystal_samples, fluid_samples;
-  std::vector<double> origins;      // seconds
+  std::vector<double> origins;      // t*
   std::vector<double> origin_crystalline_fraction;
   long path_grain = -1;             // -1: no path (no fluid grain, or too few frames)
-  std::vector<double> path_time;    // seconds
-  std::vector<double> path;         // frames x 3, x and y unwrapped by continuity
+  std::vector<double> path_time;    // t*
+  std::vector<double> path;         // frames x 3, unwrapped
 };
 
-// Frames of `traj` with lo <= t <= hi, evenly spaced; lags up to half of them.
-// Fewer than 3 frames: an empty summary (a run without a trajectory).
-MsdSummary measure_msd(const H5mdFrames& traj, const std::string& image_element, const h5::File& run,
-                       const OrderAnalysis& analyse, const Scene& scene, const Box& box, double lo, double hi,
-                       int origin_count);
+// The run's trajectory frames with lo <= t <= hi, evenly spaced; lags up to
+// half of them. No trajectory or fewer than 3 frames: an empty summary.
+MsdSummary measure_msd(const h5::File& run, const OrderAnalysis& analyse, const Scene& scene, const Box& box,
+                       double lo, double hi, int origin_count);
 
 // /msd/{tau_star, crystal, fluid, ...} and /path/{time, position}.
 void write_msd(const h5::File& f, const MsdSummary& m, const Scene& scene);

@@ -16,7 +16,7 @@ class OrderAccumulator {
  public:
   OrderAccumulator(const OrderAnalysis& analyse, const Scene& scene);
 
-  // One snapshot at `time` (seconds).
+  // One snapshot at `time` (t*, or seconds in periodic scenes).
   void add(double time, const Positions& x, const Box& box);
 
   // /order/..., /projection/... (docs/ANALYSIS.md lists every path).

@@ -12,13 +12,15 @@
 
 namespace granular::analysis::layout {
 
-// Snapshots: full states at run.snapshots (H5MD element, time in seconds).
+// Every time in run.h5 is in the scene's analysis unit: t* for Couette scenes,
+// seconds for periodic ones (shear's Recorder::time_value).
+
+// Snapshots: full states at run.snapshots, the final state last (H5MD element).
 inline const std::string snapshots = "/particles/grains/position";
-// The trajectory kept for displacements (run.trajectory); the first of the
-// candidate elements that exists, else the snapshots.
-std::string trajectory(const h5::File& run);
-// Periodic images of an element's grains (same frames), or "" if absent.
-std::string images_for(const h5::File& run, const std::string& position_element);
+// The trajectory kept at run.trajectory: positions unwrapped across the
+// periodic sides, frames x N x 3 (float), and their times.
+inline const std::string trajectory_position = "/trajectory/position";
+inline const std::string trajectory_time = "/trajectory/time";
 // Wall normal stress of "top" or "bottom": {time (t*), value (P*)}.
 std::string wall_normal_stress(const std::string& wall);
 
@@ -29,14 +31,12 @@ namespace granular::analysis {
 // The measurement box of a scene: x, y periodic; z too for periodic scenes.
 Box box_of(const Scene& scene);
 
-// Seconds per unit of the scene's analysis time (t* for Couette, 1 otherwise).
-double seconds_per_unit(const Scene& scene);
-// "t_star" or "s", for attributes and messages.
+// "t_star" or "s": the unit of every time in run.h5 and in the analysis windows.
 std::string time_unit(const Scene& scene);
 
-// A [start, end] window (t* for Couette, seconds otherwise; null = everything)
-// at JSON pointer `where`, returned in seconds. Throws InputError if start > end.
-std::pair<double, double> window_seconds(const Scene& scene, const nlohmann::json& window, const std::string& where);
+// A [start, end] window at JSON pointer `where` (null = everything), in the
+// analysis unit. Throws InputError if start > end.
+std::pair<double, double> window_of(const Scene& scene, const nlohmann::json& window, const std::string& where);
 
 // The analysis section for one stage (analysis.gr, analysis.order, analysis.spectra).
 const nlohmann::json& analysis_section(const Scene& scene, const std::string& key);
