@@ -2,6 +2,7 @@
 function(granular_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE granular GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(TARGET granular_analysis)
     target_link_libraries(${name} PRIVATE granular_analysis)
   endif()

@@ -188,7 +188,7 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   } else if (std::isfinite(s.end_time)) {
     s.sample_interval = s.end_time / 1000;
   } else {
-    refuse(origin, "/run/sample", "a run that ends by collisions needs a sample interval {\"time\": s}");
+    s.sample_interval = std::numeric_limits<double>::infinity();  // no time series without an interval
   }
   const json& snaps = r["snapshots"];
   for (const char* key : {"t_star", "time"}) {

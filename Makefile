@@ -1,0 +1,37 @@
+# The two commands of the README, and their parts.
+PYTHON := /usr/bin/python3
+BUILD := build
+JOBS := 2
+
+.PHONY: deps build test test-cpp test-workflow paper ci clean
+
+deps:
+	bash .ci/deps
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j$(JOBS)
+
+# Every test: GoogleTest through ctest (unit, physics, analysis), then the
+# workflow's pytest (the ci profile end to end).
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	@if [ -d tests/workflow ] && ls tests/workflow/test_*.py >/dev/null 2>&1; then \
+	  $(PYTHON) -m pytest -q tests/workflow; \
+	else echo "tests/workflow: no workflow tests yet"; fi
+
+test-cpp: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# The whole paper at full size; ends with the path of the report.
+paper: build
+	snakemake --cores $(JOBS) --config profile=paper
+	@echo "report: $(CURDIR)/results/paper/report.html"
+
+# The reduced profile, as the tests run it.
+ci: build
+	snakemake --cores $(JOBS) --config profile=ci
+	@echo "report: $(CURDIR)/results/ci/report.html"
+
+clean:
+	rm -rf $(BUILD)
