@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
       "shear"};
   return run_stage(argc, argv, spec, [](const StageArgs& args, const Scene& scene) {
     const h5::File in = open_input(args.in, "shear");
+    check_run_matches(in, scene);
     const auto& cfg = analysis_section(scene, "order");
     const auto [lo, hi] = window_of(scene, cfg["window"], "/analysis/order/window");
     const OrderAnalysis analyse(options_of(scene, cfg));

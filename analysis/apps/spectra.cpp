@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     if (!scene.has_t_star())
       throw InputError(scene.file + ": /geometry/kind: spectra needs a Couette scene with moving walls (P* of a wall)");
     const h5::File in = open_input(args.in, "shear");
+    check_run_matches(in, scene);
     const auto& cfg = analysis_section(scene, "spectra");
     const std::string wall = cfg["wall"];
     const auto [lo, hi] = star_window(cfg["window"]);

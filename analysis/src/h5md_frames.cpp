@@ -58,8 +58,12 @@ Eigen::VectorXd H5mdFrames::read_component(long frame, int component) const {
 
 std::vector<long> H5mdFrames::within(double lo, double hi) const {
   std::vector<long> out;
-  for (long k = 0; k < frames(); ++k)
-    if (time_[static_cast<std::size_t>(k)] >= lo && time_[static_cast<std::size_t>(k)] <= hi) out.push_back(k);
+  for (long k = 0; k < frames(); ++k) {
+    const double t = time_[static_cast<std::size_t>(k)];
+    if (t < lo || t > hi) continue;
+    if (!out.empty() && t == time_[static_cast<std::size_t>(out.back())]) continue;
+    out.push_back(k);
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include "granular/error.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace granular::analysis {
@@ -26,6 +27,22 @@ std::pair<double, double> window_of(const Scene& scene, const nlohmann::json& wi
   if (lo > hi)
     throw InputError(scene.file + ": " + where + ": start after end; expected [start, end] in " + time_unit(scene));
   return {lo, hi};
+}
+
+void check_run_matches(const h5::File& run, const Scene& scene) {
+  const std::string value = layout::snapshots + "/value";
+  if (!run.exists(value)) throw InputError(run.path() + ": " + value + ": missing; expected shear's snapshots");
+  const h5::Dims dims = h5::shape(run, value);
+  if (dims.size() != 3 || dims[1] != static_cast<hsize_t>(scene.count))
+    throw InputError(run.path() + ": " + value + ": " + (dims.size() == 3 ? std::to_string(dims[1]) : "?") +
+                     " grains, but " + scene.file + " /grains/count is " + std::to_string(scene.count) +
+                     "; was the run made for another scene?");
+  if (h5::has_attr(run, "/particles/grains", "diameter")) {
+    const double d = h5::read_attr_double(run, "/particles/grains", "diameter");
+    if (std::abs(d - scene.diameter) > 1e-9 * scene.diameter)
+      throw InputError(run.path() + ": /particles/grains@diameter " + std::to_string(d) + " differs from " +
+                       scene.file + "'s " + std::to_string(scene.diameter) + "; was the run made for another scene?");
+  }
 }
 
 const nlohmann::json& analysis_section(const Scene& scene, const std::string& key) {

@@ -21,6 +21,11 @@ class Stages : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("granular-analysis-stages-" + std::to_string(::getpid()));
     scene_ = SyntheticRun::write(dir_);
+    // The same scene with every window open (null: the whole run).
+    nlohmann::json all = SyntheticRun::scene_json();
+    all["analysis"] = nlohmann::json::object();
+    fs::create_directories(dir_ / "all");
+    std::ofstream(dir_ / "all" / "scene.json") << all.dump();
   }
   // GRANULAR_KEEP_TEST_FILES=1 keeps the files for a look with h5dump.
   static void TearDownTestSuite() {
@@ -57,6 +62,10 @@ double at_peak(const std::vector<double>& x, const std::vector<double>& y, doubl
 }  // namespace
 
 TEST_F(Stages, MeasureGr) {
+  // A window over the whole run: three snapshots, the repeated final state once.
+  ASSERT_EQ(run("measure-gr", path("run.h5"), path("gr-all.h5"), path("all/scene.json")), 0) << err("measure-gr");
+  EXPECT_EQ(h5::read<double>(h5::File::open(path("gr-all.h5")), "/rdf/frame_time"),
+            (std::vector<double>{50.0, 150.0, 250.0}));
   ASSERT_EQ(run("measure-gr", path("run.h5"), path("gr.h5")), 0) << err("measure-gr");
   const h5::File f = h5::File::open(path("gr.h5"));
   EXPECT_EQ(h5::read_attr_string(f, "/parameters", "stage"), "measure-gr");
@@ -72,6 +81,7 @@ TEST_F(Stages, MeasureGr) {
 TEST_F(Stages, MeasureOrder) {
   ASSERT_EQ(run("measure-order", path("run.h5"), path("order.h5")), 0) << err("measure-order");
   const h5::File f = h5::File::open(path("order.h5"));
+  EXPECT_EQ(h5::read<double>(f, "/order/time"), std::vector<double>{150.0});
   EXPECT_EQ(h5::read_attr_string(f, "/parameters", "stage"), "measure-order");
   EXPECT_EQ(h5::read<std::int64_t>(f, "/order/l"), (std::vector<std::int64_t>{4, 6, 8, 10}));
   // The crystal region is an fcc crystal with two free faces, whose grains
@@ -142,6 +152,17 @@ TEST_F(Stages, RefuseTheWrongInputWithExit2AndLeaveNoFile) {
     EXPECT_EQ(run(stage, path("missing.h5"), out), 2) << stage;
     EXPECT_EQ(run(stage, path("run.h5"), out, path("missing.json")), 2) << stage;
     EXPECT_FALSE(fs::exists(out)) << stage;
+  }
+}
+
+TEST_F(Stages, RefuseARunMadeForAnotherScene) {
+  nlohmann::json other = SyntheticRun::scene_json();
+  other["grains"]["count"] = SyntheticRun::grains() - 1;
+  fs::create_directories(dir_ / "other");
+  std::ofstream(dir_ / "other" / "scene.json") << other.dump();
+  for (const char* stage : {"measure-gr", "measure-order", "spectra"}) {
+    EXPECT_EQ(run(stage, path("run.h5"), path("other/out.h5"), path("other/scene.json")), 2) << stage;
+    EXPECT_NE(err(stage).find("another scene"), std::string::npos) << err(stage);
   }
 }
 

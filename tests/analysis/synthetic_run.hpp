@@ -88,7 +88,11 @@ struct SyntheticRun {
       snaps.push_back(configuration(100 + k));
       snap_times.push_back((50.0 + 100.0 * k) * unit);
     }
+    // The final state repeats the last snapshot's time, as shear writes it.
+    snaps.push_back(snaps.back());
+    snap_times.push_back(snap_times.back());
     write_element(f, "/particles/grains/position", snap_times, flat(snaps), static_cast<std::size_t>(grains()));
+    h5::write_attr(f, "/particles/grains", "diameter", scene.diameter);
 
     // Trajectory, t* 100..110 every 0.05, unwrapped floats: the crystal still,
     // the gas random-walking in z.

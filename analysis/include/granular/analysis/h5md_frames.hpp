@@ -32,7 +32,9 @@ class H5mdFrames {
   // One component (0, 1, 2) of one frame.
   Eigen::VectorXd read_component(long frame, int component) const;
 
-  // Indices of the frames with lo <= time <= hi.
+  // Indices of the frames with lo <= time <= hi. A frame at the same time as
+  // the one before is left out: shear writes the final state as a last
+  // snapshot even when run.snapshots already ends there.
   std::vector<long> within(double lo, double hi) const;
 
  private:

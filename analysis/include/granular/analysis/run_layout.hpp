@@ -38,6 +38,10 @@ std::string time_unit(const Scene& scene);
 // analysis unit. Throws InputError if start > end.
 std::pair<double, double> window_of(const Scene& scene, const nlohmann::json& window, const std::string& where);
 
+// Refuses a run.h5 made for another scene: its grain count (snapshots) and
+// diameter (/particles/grains@diameter) must be the scene's. Throws InputError.
+void check_run_matches(const h5::File& run, const Scene& scene);
+
 // The analysis section for one stage (analysis.gr, analysis.order, analysis.spectra).
 const nlohmann::json& analysis_section(const Scene& scene, const std::string& key);
 
