@@ -152,3 +152,12 @@ def benchmark_files(profile):
     for run, stages in RUNS.items():
         out += [run_path(profile, run, f"benchmarks/{s}.tsv") for s in ["initialise", "shear"] + list(stages)]
     return out
+
+
+# Cheap jobs never go to a cluster queue.
+localrules:
+    all,
+    figure,
+    report,
+    xdmf,
+    export_gsd,

@@ -16,6 +16,7 @@ rule report:
     params:
         runs=" ".join(RUNS),
         root=f"{RES}/{{profile}}",
+        scenes=lambda wc: scene_dir(wc.profile),
     shell:
         "MPLBACKEND=Agg {PY} {input.script} --profile {wildcards.profile} --root {params.root} "
-        "--runs {params.runs} --claims {input.claims} --out {output} > {log} 2>&1"
+        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} --out {output} > {log} 2>&1"

@@ -1,0 +1,37 @@
+#!/usr/bin/env python3
+"""Fig 9: centres of run E projected on the (y, z) plane, coloured by crystallinity
+(ten Wolde-Frenkel). Paper: a crystal at z in (0, 0.18) and a thin layer at z in (0.2, 0.22).
+
+Inputs: E/order.h5"""
+import numpy as np
+
+import h5run
+import style
+
+a = style.args(__doc__, 1)
+f = h5run.open_h5(a.inputs[0])
+x = f["/projection/position"][()]
+cr = f["/projection/crystalline"][()].astype(bool)
+pa = h5run.attrs(f["/projection"])
+sc = h5run.scene(f)
+Ly, Lz = sc["geometry"]["box"][1], sc["geometry"]["box"][2]
+fig, ax = style.figure(figsize=(6.4, 4.4))
+ax.scatter(x[~cr, 1], x[~cr, 2], s=4, c="0.6", lw=0, label=f"non-crystalline ({(~cr).sum()})")
+ax.scatter(x[cr, 1], x[cr, 2], s=6, c="tab:red", lw=0, label=f"crystalline ({cr.sum()})")
+zmin, zmax = f["/order/frames/z_min"][()], f["/order/frames/z_max"][()]
+if len(zmax) and np.isfinite(zmax[-1]):
+    ax.axhspan(zmin[-1], zmax[-1], color="tab:red", alpha=0.08, lw=0, label="largest crystal's z range")
+for z in (0.18, 0.20, 0.22):
+    ax.axhline(z, color="k", ls=":", lw=0.6)
+ax.text(1.01, 0.18 / Lz, "paper: crystal\ntop 0.18", transform=ax.transAxes, fontsize=7, va="center")
+ax.text(1.01, 0.21 / Lz, "layer 0.2-0.22", transform=ax.transAxes, fontsize=7, va="bottom")
+ax.set_xlim(0, Ly)
+ax.set_ylim(0, Lz)
+ax.set_aspect("equal")
+ax.set_xlabel("y")
+ax.set_ylabel("z")
+t = pa.get("time")
+ax.set_title(f"run E, centres on (y, z) at t* = {t:g}" if t is not None else "run E")
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False, fontsize=8)
+frac = f["/order/frames/crystalline_fraction"][()]
+style.save(fig, a, f"crystalline fraction per analysed frame: {', '.join(f'{v:.2f}' for v in frac)}")

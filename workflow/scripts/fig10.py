@@ -1,0 +1,40 @@
+#!/usr/bin/env python3
+"""Fig 10: <dZ*^2>(tau*) (Z* = z / sigma, Eq. 9) of crystalline and non-crystalline grains of run E:
+the crystal does not diffuse. Inset: a streamline (one grain's path) in the non-crystalline region.
+
+Inputs: E/order.h5"""
+import numpy as np
+
+import h5run
+import style
+
+a = style.args(__doc__, 1)
+f = h5run.open_h5(a.inputs[0])
+g = f["/msd"]
+tau, cr, fl = g["tau_star"][()], g["crystal"][()], g["fluid"][()]
+fig, ax = style.figure()
+m = tau > 0
+for y, lab, c, mk in ((fl, "non-crystalline", "tab:blue", "o"), (cr, "crystalline", "tab:red", "s")):
+    ok = m & np.isfinite(y) & (y > 0)
+    if ok.any():
+        ax.loglog(tau[ok], y[ok], mk + "-", ms=3, color=c, lw=0.9, label=lab)
+lo = min(np.nanmin(y[(y > 0) & m]) for y in (cr, fl) if ((y > 0) & m).any())
+hi = max(np.nanmax(y[m]) for y in (cr, fl))
+ax.set_ylim(lo / 30, hi * 2)  # room below the curves for the inset
+ax.set_xlabel("tau*")
+ax.set_ylabel("<dZ*^2>")
+ax.legend(loc="upper left", frameon=False)
+ax.set_title("run E: mean square displacement along z")
+if "/path/position" in f:
+    p = f["/path/position"][()]
+    sc = h5run.scene(f)
+    ins = style.inset(ax, [0.60, 0.06, 0.37, 0.30])
+    ins.plot(p[:, 0], p[:, 2], "k-", lw=0.7)
+    ins.plot(p[0, 0], p[0, 2], "go", ms=3)
+    ins.set_xlabel("x (unwrapped)", fontsize=7, labelpad=1)
+    ins.set_ylabel("z", fontsize=7, labelpad=1)
+    ins.set_ylim(0, sc["geometry"]["box"][2])
+    ins.tick_params(labelsize=6)
+    ins.set_title(f"grain {h5run.attrs(f['/path']).get('grain')}", fontsize=7, pad=2)
+at = h5run.attrs(g)
+style.save(fig, a, f"{at.get('frames')} trajectory frames; class of each grain taken at the time origin")
