@@ -13,3 +13,9 @@ if(TARGET measure-gr AND TARGET measure-order AND TARGET spectra)
   target_include_directories(analysis_stages PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(analysis_stages measure-gr measure-order spectra)
 endif()
+
+# g(sigma+) of the engine's elastic fluid against Carnahan-Starling: needs the engine's programs too.
+if(TARGET measure-gr AND TARGET initialise AND TARGET shear)
+  granular_test(analysis_contact_value analysis contact_value_test.cpp)
+  add_dependencies(analysis_contact_value measure-gr initialise shear)
+endif()
