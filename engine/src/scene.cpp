@@ -54,6 +54,28 @@ std::string pointer_of(const std::vector<std::string>& context) {
   return out.empty() ? "/" : out;
 }
 
+// What the schema asks for at a JSON pointer, for the error message.
+std::string expected_at(const json& schema, const std::string& pointer) {
+  const json* node = &schema;
+  std::stringstream parts(pointer);
+  std::string part;
+  while (std::getline(parts, part, '/')) {
+    if (part.empty()) continue;
+    const json& s = resolve(schema, *node);
+    if (s.contains("properties") && s["properties"].contains(part)) node = &s["properties"][part];
+    else if (s.contains("items")) node = &s["items"];
+    else return {};
+  }
+  const json& s = resolve(schema, *node);
+  std::string out;
+  if (s.contains("type")) out += "expected " + (s["type"].is_string() ? s["type"].get<std::string>() : s["type"].dump());
+  if (s.contains("enum")) out += "expected one of " + s["enum"].dump();
+  for (const char* k : {"minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"})
+    if (s.contains(k)) out += std::string(", ") + k + " " + s[k].dump();
+  if (s.contains("description")) out += " (" + s["description"].get<std::string>() + ")";
+  return out;
+}
+
 void validate(const json& schema_json, const json& value, const std::string& origin) {
   static const std::unique_ptr<valijson::Schema> schema = [&] {
     auto s = std::make_unique<valijson::Schema>();
@@ -75,7 +97,9 @@ void validate(const json& schema_json, const json& value, const std::string& ori
       best = error;
     }
   }
-  throw InputError(origin + ": " + pointer_of(best.context) + ": " + best.description);
+  const std::string pointer = pointer_of(best.context);
+  const std::string expected = expected_at(schema_json, pointer);
+  throw InputError(origin + ": " + pointer + ": " + (expected.empty() ? "" : expected + "; ") + best.description);
 }
 
 [[noreturn]] void refuse(const std::string& origin, const std::string& pointer, const std::string& what) {

@@ -1,0 +1,193 @@
+// The programs as users run them: bad scenes refused with exit 2 and no
+// output, same seed same bits, a run stopped by SIGINT and resumed equal to an
+// uninterrupted one, and a sheared Couette cell in momentum balance.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "granular/h5.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kBin = GRANULAR_BIN_DIR;
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("granular-stages-" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+json couette(double speed = 0.994, double e = 0.93) {
+  return {{"name", "c"}, {"seed", 5},
+          {"geometry", {{"kind", "couette"}, {"box", {0.5, 0.5, 0.497}},
+                        {"walls", {{"lattice", {10, 10}}, {"jitter", 0.1}, {"speed", speed}}}}},
+          {"grains", {{"count", 1074}, {"solid_fraction", 0.565}}},
+          {"collision", {{"restitution", e}}},
+          {"run", {{"end", {{"t_star", 6}}}, {"sample", {{"t_star", 0.01}}}, {"snapshots", {{"t_star", {2, 4}}}}}}};
+}
+
+fs::path write_scene(const fs::path& dir, const json& j, const std::string& name = "scene.json") {
+  std::ofstream(dir / name) << j.dump(2);
+  return dir / name;
+}
+
+// Every dataset under the groups that hold results, compared by h5diff.
+// Everything but the provenance attributes under /parameters, compared by h5diff.
+bool same_results(const fs::path& a, const fs::path& b) {
+  return run("h5diff -q --exclude-path /parameters " + a.string() + " " + b.string()) == 0;
+}
+
+}  // namespace
+
+TEST(Stages, BadScenesAreRefusedWithExitTwoAndNoOutput) {
+  fs::path dir = scratch("bad");
+  struct Case {
+    std::string text, expect;
+  };
+  json tiny = couette();
+  tiny["geometry"]["box"][2] = 0.03;
+  json lattice = couette();
+  lattice["geometry"]["walls"]["lattice"] = {40, 10};
+  json crowded = couette();
+  crowded["grains"]["solid_fraction"] = 0.63;
+  json unknown = couette();
+  unknown["grains"]["colour"] = "red";
+  json wrong = couette();
+  wrong["grains"]["count"] = "many";
+  std::vector<Case> cases = {{"{\"name\": ", "malformed JSON"},
+                             {unknown.dump(), "/grains"},
+                             {wrong.dump(), "/grains/count: expected integer"},
+                             {tiny.dump(), "/geometry/box/2"},
+                             {lattice.dump(), "/geometry/walls/lattice/0"},
+                             {crowded.dump(), "/grains/solid_fraction"}};
+  for (const Case& c : cases) {
+    std::ofstream(dir / "bad.json") << c.text;
+    const int code = run(kBin + "/initialise --config " + (dir / "bad.json").string() + " --out " +
+                         (dir / "init.h5").string() + " 2> " + (dir / "err").string());
+    const std::string err = slurp(dir / "err");
+    EXPECT_EQ(code, 2) << c.text;
+    EXPECT_NE(err.find("bad.json"), std::string::npos) << err;
+    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(fs::exists(dir / "init.h5"));
+  }
+  // An input written by the wrong stage.
+  fs::path scene = write_scene(dir, couette());
+  ASSERT_EQ(run(kBin + "/initialise --config " + scene.string() + " --out " + (dir / "init.h5").string() + " 2>/dev/null"), 0);
+  EXPECT_EQ(run(kBin + "/shear --config " + scene.string() + " --in " + (dir / "missing.h5").string() + " --out " +
+                (dir / "run.h5").string() + " 2>/dev/null"), 2);
+  std::ofstream(dir / "text.h5") << "not hdf5";
+  EXPECT_EQ(run(kBin + "/shear --config " + scene.string() + " --in " + (dir / "text.h5").string() + " --out " +
+                (dir / "run.h5").string() + " 2>/dev/null"), 2);
+  EXPECT_FALSE(fs::exists(dir / "run.h5"));
+}
+
+TEST(Stages, SameSeedSameBitsAndResumeEqualsUninterrupted) {
+  fs::path dir = scratch("bits");
+  json j = couette();
+  j["run"]["end"] = {{"t_star", 8}};
+  j["run"]["checkpoint_seconds"] = 0.2;
+  fs::path scene = write_scene(dir, j);
+  const std::string s = scene.string(), d = dir.string();
+  ASSERT_EQ(run(kBin + "/initialise --config " + s + " --out " + d + "/a.init.h5 2>/dev/null"), 0);
+  ASSERT_EQ(run(kBin + "/initialise --config " + s + " --out " + d + "/b.init.h5 2>/dev/null"), 0);
+  EXPECT_TRUE(same_results(dir / "a.init.h5", dir / "b.init.h5"));
+  ASSERT_EQ(run(kBin + "/shear --config " + s + " --in " + d + "/a.init.h5 --out " + d + "/a.run.h5 2>/dev/null"), 0);
+  ASSERT_EQ(run(kBin + "/shear --config " + s + " --in " + d + "/a.init.h5 --out " + d + "/b.run.h5 2>/dev/null"), 0);
+  EXPECT_TRUE(same_results(dir / "a.run.h5", dir / "b.run.h5"));
+  // Stopped twice by SIGINT, resumed each time.
+  const std::string resume = kBin + "/shear --config " + s + " --in " + d + "/a.init.h5 --out " + d + "/c.run.h5 --resume";
+  EXPECT_EQ(run("timeout --preserve-status -s INT 1.5 " + resume + " 2>/dev/null"), 130);
+  EXPECT_FALSE(fs::exists(dir / "c.run.h5"));
+  EXPECT_TRUE(fs::exists(dir / "c.run.h5.checkpoint"));
+  EXPECT_EQ(run("timeout --preserve-status -s INT 1.5 " + resume + " 2>/dev/null"), 130);
+  ASSERT_EQ(run(resume + " 2>/dev/null"), 0);
+  EXPECT_FALSE(fs::exists(dir / "c.run.h5.checkpoint"));
+  EXPECT_TRUE(same_results(dir / "a.run.h5", dir / "c.run.h5"));
+}
+
+TEST(Stages, ShearedCellIsInMomentumBalanceAndKeepsGrainsInside) {
+  // Momentum balance, exactly: what the walls gave the grains (the integral
+  // of the recorded stresses) is the change of the grains' momentum.
+  fs::path dir = scratch("couette");
+  json j = couette();
+  j["run"]["end"] = {{"t_star", 8}};
+  fs::path scene = write_scene(dir, j);
+  const std::string s = scene.string(), d = dir.string();
+  ASSERT_EQ(run(kBin + "/initialise --config " + s + " --out " + d + "/init.h5 2>/dev/null"), 0);
+  ASSERT_EQ(run(kBin + "/shear --config " + s + " --in " + d + "/init.h5 --out " + d + "/run.h5 2>/dev/null"), 0);
+  using namespace granular;
+  h5::File f = h5::File::open(d + "/run.h5"), init = h5::File::open(d + "/init.h5");
+  const double sigma = h5::read_attr_double(f, "/particles/grains", "diameter");
+  const double gamma = 2 * 0.994 / 0.497, dt = 0.01 * 0.497 / 0.994, area = 0.25;
+  const double to_momentum = area * dt / (M_PI * sigma / (6 * gamma * gamma));  // P* sample -> momentum (unit mass)
+  h5::Dims dims;
+  auto v = h5::read<double>(f, "/particles/grains/velocity/value", &dims);
+  auto v0 = h5::read<double>(init, "/particles/grains/velocity/value");
+  const std::size_t n = dims[1], last = (dims[0] - 1) * n * 3;
+  for (int axis : {0, 2}) {
+    double change = 0;
+    for (std::size_t i = 0; i < n; ++i) change += v[last + 3 * i + axis] - v0[3 * i + axis];
+    const std::string kind = axis == 0 ? "shear" : "normal";
+    auto top = h5::read<double>(f, "/observables/wall_" + kind + "_stress/top/value");
+    auto bottom = h5::read<double>(f, "/observables/wall_" + kind + "_stress/bottom/value");
+    ASSERT_EQ(top.size(), 800u);
+    double given = 0, flux = 0;
+    for (std::size_t k = 0; k < top.size(); ++k) {
+      // top: P_top = -dp_z, tau_top = +dp_x; bottom: P_bottom = +dp_z, tau_bottom = -dp_x.
+      given += (axis == 0 ? top[k] - bottom[k] : bottom[k] - top[k]) * to_momentum;
+      flux += (std::abs(top[k]) + std::abs(bottom[k])) * to_momentum;
+      EXPECT_GT(top[k] + bottom[k], -1e-12);
+    }
+    EXPECT_NEAR(given, change, 1e-9 * flux) << kind;
+  }
+  // Every snapshot: grains strictly between the walls.
+  auto r = h5::read<double>(f, "/particles/grains/position/value", &dims);
+  for (std::size_t k = 2; k < r.size(); k += 3) {
+    EXPECT_GT(r[k], 0.0);
+    EXPECT_LT(r[k], 0.497);
+  }
+  EXPECT_EQ(dims[0], 3u);  // two snapshots and the final state
+}
+
+TEST(Stages, StillWallsElasticConserveEnergyInelasticCools) {
+  fs::path dir = scratch("still");
+  for (double e : {1.0, 0.9}) {
+    json j = couette(0.0, e);
+    j["initialise"] = {{"temperature", 0.01}};
+    j["run"] = {{"end", {{"time", 0.5}}}, {"sample", {{"time", 0.01}}}};
+    fs::path scene = write_scene(dir, j);
+    const std::string s = scene.string(), d = dir.string();
+    ASSERT_EQ(run(kBin + "/initialise --config " + s + " --out " + d + "/init.h5 2>/dev/null"), 0);
+    ASSERT_EQ(run(kBin + "/shear --config " + s + " --in " + d + "/init.h5 --out " + d + "/run.h5 2>/dev/null"), 0);
+    granular::h5::File f = granular::h5::File::open(d + "/run.h5");
+    auto ke = granular::h5::read<double>(f, "/observables/kinetic_energy/translational/value");
+    const double first = ke.front(), last = ke.back();
+    if (e == 1.0) {
+      EXPECT_NEAR(last / first, 1.0, 1e-10);
+    } else {
+      EXPECT_LT(last, 0.5 * first);
+    }
+    fs::remove(dir / "run.h5");
+    fs::remove(dir / "init.h5");
+  }
+}
