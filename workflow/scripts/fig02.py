@@ -27,8 +27,9 @@ ax.text(1.1e-3, 0.05, f"{100 * below:.1f} % of free times < 1e-3 s", fontsize=8,
 ax.set_xlabel("t_c (s)")
 ax.set_ylabel("survival probability P(free time > t_c)")
 ax.set_ylim(0, 1.02)
-lo = edges[np.argmax(counts > 0)]
-ax.set_xlim(max(lo / 2, edges[0]), edges[keep][-1] * 2)
+# from where the first 0.1 % of free times have gone to where the last survive
+lo = edges[np.argmax(surv < 0.999)]
+ax.set_xlim(max(lo / 10, edges[0]), edges[keep][-1] * 2)
 ax.set_title(style.run_label(f))
-ax.legend(loc="upper right", frameon=False)
+ax.legend(loc="upper right", framealpha=0.9)
 style.save(fig, a, f"{int(total)} free times (every grain, every collision)")
