@@ -74,12 +74,15 @@ def test_nothing_to_do_after_a_run(ci_run):
     assert "Nothing to be done" in p.stdout + p.stderr, p.stdout[-3000:]
 
 
-def test_touching_one_scene_reruns_only_that_run(ci_run):
+def test_editing_one_scene_reruns_only_that_run(ci_run):
+    # Snakemake 7.21 keeps checksums of small inputs: a bare `touch` of an
+    # unchanged scene reruns nothing; an edit (here one more newline) does.
     _ok(ci_run.proc)
     scene = ci_run.scenes / "C.json"
     st = os.stat(scene)
+    text = scene.read_text()
     try:
-        os.utime(scene)
+        scene.write_text(text + "\n")
         p = ci_run.smk("-n", "--cores", "2")
         _ok(p)
         jobs = _jobs(p)
@@ -92,6 +95,7 @@ def test_touching_one_scene_reruns_only_that_run(ci_run):
         figs = {os.path.basename(o).split(".")[0] for r, outs in jobs if r == "figure" for o in outs}
         assert figs == {"fig04", "fig05", "fig07"}, figs
     finally:
+        scene.write_text(text)
         os.utime(scene, ns=(st.st_atime_ns, st.st_mtime_ns))
     p = ci_run.smk("-n", "--cores", "2")
     assert "Nothing to be done" in p.stdout + p.stderr
@@ -118,7 +122,8 @@ def test_paper_stage_dry_run_needs_only_its_run(ci_run, tmp_path):
         yaml.safe_dump(c, f)
     (tmp_path / "w").mkdir()
     target = str(tmp_path / "res" / "paper" / "E" / "spectra.h5")
-    p = snakemake(tmp_path / "w", "-n", "--cores", "2", "--config", "profile=paper", target, config=cfg)
+    # --config takes every word after it: the target goes first
+    p = snakemake(tmp_path / "w", "-n", "--cores", "2", target, "--config", "profile=paper", config=cfg)
     _ok(p)
     rules = sorted(r for r, _ in _jobs(p))
     assert rules == ["initialise", "shear", "spectra"], rules

@@ -12,6 +12,7 @@ rule figure:
         data=_figure_rule_inputs,
         script=f"{SCRIPTS}/{{fig}}.py",
         style=f"{SCRIPTS}/style.py",
+        reader=f"{SCRIPTS}/h5run.py",
     output:
         png=f"{RES}/{{profile}}/figures/{{fig}}.png",
         pdf=f"{RES}/{{profile}}/figures/{{fig}}.pdf",

@@ -8,6 +8,7 @@ rule report:
         benchmarks=lambda wc: benchmark_files(wc.profile),
         scenes=lambda wc: [scene_file(wc.profile, r) for r in RUNS],
         script=f"{SCRIPTS}/report.py",
+        reader=f"{SCRIPTS}/h5run.py",
         claims=f"{ROOT}/workflow/claims.yaml",
     output:
         f"{RES}/{{profile}}/report.html",
