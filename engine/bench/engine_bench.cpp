@@ -1,1 +1,86 @@
-int main() { return 0; }
+// engine-bench: collisions per CPU-second of the event loop, median of
+// repeated runs, for elastic periodic gases and a rough Walton gas, and the
+// memory per grain of the engine's arrays.
+//   engine-bench [--n N] [--phi PHI] [--rule smooth|walton] [--collisions C] [--repeats R]
+// Without flags: the table (phi 0.5 and 0.58 at N = 4000 and 32000,
+// Walton at phi 0.565).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+
+#include "granular/engine.hpp"
+#include "granular/packing.hpp"
+#include "granular/thermal.hpp"
+
+using namespace granular;
+
+namespace {
+
+Scene bench_scene(int n, double phi, bool rough) {
+  nlohmann::json j = {{"name", "bench"}, {"seed", 1},
+                      {"geometry", {{"kind", "periodic"}, {"box", {1.0, 1.0, 1.0}}}},
+                      {"grains", {{"count", n}, {"solid_fraction", phi}}},
+                      {"initialise", {{"temperature", 1.0}}}};
+  if (rough) j["collision"] = {{"restitution", 0.93}, {"friction", 0.123}, {"beta0", 0.4}};
+  return scene_from_json(j, "<bench>");
+}
+
+template <class Rule>
+double rate_once(const Scene& scene, Rule rule, std::uint64_t collisions, std::size_t& bytes) {
+  World w = make_world(scene);
+  compress(scene, w);
+  thermalise(scene, w);
+  Engine<Rule> engine(w.geometry, w.state, rule);
+  engine.start(0.0);
+  engine.run(kNever, collisions / 10, ~0ull);  // settle
+  const std::uint64_t c0 = engine.log.collisions();
+  const std::clock_t start = std::clock();
+  engine.run(kNever, c0 + collisions, ~0ull);
+  const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
+  const State& s = w.state;
+  bytes = sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
+          sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() +
+          sizeof(std::int32_t) * (engine.cells().head_.size() + 3 * engine.cells().next_.size()) +
+          (sizeof(Event) + 2 * sizeof(std::int32_t)) * engine.queue().events().size();
+  return (engine.log.collisions() - c0) / cpu;
+}
+
+void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats) {
+  Scene scene = bench_scene(n, phi, rough);
+  std::vector<double> rates;
+  std::size_t bytes = 0;
+  for (int k = 0; k < repeats; ++k) {
+    if (rough) rates.push_back(rate_once(scene, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, collisions, bytes));
+    else rates.push_back(rate_once(scene, Smooth<ConstantRestitution>{{1.0}}, collisions, bytes));
+  }
+  std::sort(rates.begin(), rates.end());
+  std::printf("%-7s N=%-6d phi=%.3f  median %.3g collisions/CPU-s  (min %.3g, max %.3g, %d runs)  %.0f bytes/grain\n",
+              rough ? "walton" : "smooth", n, phi, rates[rates.size() / 2], rates.front(), rates.back(), repeats,
+              double(bytes) / n);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Engine benchmark: collisions per CPU-second (median of repeats) and bytes per grain.", "engine-bench");
+  int n = 0, repeats = 5;
+  double phi = 0.5;
+  std::string rule = "smooth";
+  std::uint64_t collisions = 5000000;
+  app.add_option("--n", n, "grains (0: the standard table)");
+  app.add_option("--phi", phi, "solid fraction");
+  app.add_option("--rule", rule, "smooth or walton")->check(CLI::IsMember({"smooth", "walton"}));
+  app.add_option("--collisions", collisions, "collisions timed per run");
+  app.add_option("--repeats", repeats, "runs per point");
+  CLI11_PARSE(app, argc, argv);
+  if (n > 0) {
+    bench(n, phi, rule == "walton", collisions, repeats);
+    return 0;
+  }
+  for (int size : {4000, 32000})
+    for (double f : {0.5, 0.58}) bench(size, f, false, collisions, repeats);
+  bench(4000, 0.565, true, collisions, repeats);
+  return 0;
+}

@@ -156,7 +156,10 @@ TEST(Stages, ShearedCellIsInMomentumBalanceAndKeepsGrainsInside) {
       // top: P_top = -dp_z, tau_top = +dp_x; bottom: P_bottom = +dp_z, tau_bottom = -dp_x.
       given += (axis == 0 ? top[k] - bottom[k] : bottom[k] - top[k]) * to_momentum;
       flux += (std::abs(top[k]) + std::abs(bottom[k])) * to_momentum;
-      EXPECT_GT(top[k] + bottom[k], -1e-12);
+      if (axis == 2) {  // a wall can only push: normal stresses are never negative
+        EXPECT_GE(top[k], 0.0);
+        EXPECT_GE(bottom[k], 0.0);
+      }
     }
     EXPECT_NEAR(given, change, 1e-9 * flux) << kind;
   }

@@ -33,7 +33,7 @@ class CellGrid {
   void remove(int i);
   void move(int i, int c) { remove(i); insert(i, c); }
 
-  // Calls f(j) for every particle j in the 27 cells around cell c.
+  // Calls f(j, shift) for every particle j in the 27 cells around cell c.
   template <class F>
   void for_neighbours(int c, F&& f) const;
 
@@ -48,26 +48,35 @@ class CellGrid {
 
 template <class F>
 void CellGrid::for_neighbours(int c, F&& f) const {
+  // Where a neighbour cell wraps around a periodic side, its particles are
+  // seen through the image one box length away: f(j, shift) gets r_j + shift.
   const auto [cx, cy, cz] = coords(c);
   for (int dz = -1; dz <= 1; ++dz) {
     int z = cz + dz;
+    double sz = 0;
     if (z < 0 || z >= n_[2]) {
       if (!periodic_[2]) continue;
+      sz = z < 0 ? -extent_[2] : extent_[2];
       z = (z + n_[2]) % n_[2];
     }
     for (int dy = -1; dy <= 1; ++dy) {
       int y = cy + dy;
+      double sy = 0;
       if (y < 0 || y >= n_[1]) {
         if (!periodic_[1]) continue;
+        sy = y < 0 ? -extent_[1] : extent_[1];
         y = (y + n_[1]) % n_[1];
       }
       for (int dx = -1; dx <= 1; ++dx) {
         int x = cx + dx;
+        double sx = 0;
         if (x < 0 || x >= n_[0]) {
           if (!periodic_[0]) continue;
+          sx = x < 0 ? -extent_[0] : extent_[0];
           x = (x + n_[0]) % n_[0];
         }
-        for (int j = head_[index(x, y, z)]; j >= 0; j = next_[j]) f(j);
+        const Vec3 shift(sx, sy, sz);
+        for (int j = head_[index(x, y, z)]; j >= 0; j = next_[j]) f(j, shift);
       }
     }
   }

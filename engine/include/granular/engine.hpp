@@ -144,10 +144,11 @@ void Engine<Rule>::predict(int i) {
     }
   }
   const double sigma = contact_distance();
-  cells_.for_neighbours(c, [&](int j) {
+  cells_.for_neighbours(c, [&](int j, const Vec3& shift) {
     if (j == i || (wall_i && state_.is_wall(j))) return;
-    const Vec3 dr = geometry_.minimum_image(ri - state_.position_at(j, now_));
     const Vec3 dv = vi - state_.v.col(j);
+    const Vec3 dr = ri - state_.r.col(j) - state_.v.col(j) * (now_ - state_.t[j]) - shift;
+    if (growth_ == 0 && dr.dot(dv) >= 0) return;  // receding: half of all candidates
     const double t = now_ + pair_time(dr, dv, sigma, growth_);
     if (t < best.time) best = Event{t, j, state_.counter[j], EventKind::Pair};
   });
