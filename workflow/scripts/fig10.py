@@ -18,12 +18,17 @@ for y, lab, c, mk in ((fl, "non-crystalline", "tab:blue", "o"), (cr, "crystallin
     ok = m & np.isfinite(y) & (y > 0)
     if ok.any():
         ax.loglog(tau[ok], y[ok], mk + "-", ms=3, color=c, lw=0.9, label=lab)
-lo = min(np.nanmin(y[(y > 0) & m]) for y in (cr, fl) if ((y > 0) & m).any())
-hi = max(np.nanmax(y[m]) for y in (cr, fl))
-ax.set_ylim(lo / 30, hi * 2)  # room below the curves for the inset
+pos = [y[(y > 0) & m & np.isfinite(y)] for y in (cr, fl)]
+pos = [v for v in pos if len(v)]
+if pos:
+    ax.set_ylim(min(v.min() for v in pos) / 30, max(v.max() for v in pos) * 2)  # room below for the inset
+else:
+    ax.text(0.5, 0.5, "no mean square displacement: fewer than 3 trajectory frames\n(set run.trajectory)",
+            ha="center", va="center", transform=ax.transAxes, fontsize=9)
 ax.set_xlabel("tau*")
 ax.set_ylabel("<dZ*^2>")
-ax.legend(loc="upper left", frameon=False)
+if pos:
+    ax.legend(loc="upper left", frameon=False)
 ax.set_title("run E: mean square displacement along z")
 if "/path/position" in f:
     p = f["/path/position"][()]
