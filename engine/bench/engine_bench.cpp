@@ -27,10 +27,8 @@ Scene bench_scene(int n, double phi, bool rough) {
 }
 
 template <class Rule>
-double rate_once(const Scene& scene, Rule rule, std::uint64_t collisions, std::size_t& bytes) {
-  World w = make_world(scene);
-  compress(scene, w);
-  thermalise(scene, w);
+double rate_once(const World& packed, Rule rule, std::uint64_t collisions, std::size_t& bytes) {
+  World w = packed;
   Engine<Rule> engine(w.geometry, w.state, rule);
   engine.start(0.0);
   engine.run(kNever, collisions / 10, ~0ull);  // settle
@@ -48,11 +46,14 @@ double rate_once(const Scene& scene, Rule rule, std::uint64_t collisions, std::s
 
 void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats) {
   Scene scene = bench_scene(n, phi, rough);
+  World packed = make_world(scene);  // one packing, timed runs from it
+  compress(scene, packed);
+  thermalise(scene, packed);
   std::vector<double> rates;
   std::size_t bytes = 0;
   for (int k = 0; k < repeats; ++k) {
-    if (rough) rates.push_back(rate_once(scene, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, collisions, bytes));
-    else rates.push_back(rate_once(scene, Smooth<ConstantRestitution>{{1.0}}, collisions, bytes));
+    if (rough) rates.push_back(rate_once(packed, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, collisions, bytes));
+    else rates.push_back(rate_once(packed, Smooth<ConstantRestitution>{{1.0}}, collisions, bytes));
   }
   std::sort(rates.begin(), rates.end());
   std::printf("%-7s N=%-6d phi=%.3f  median %.3g collisions/CPU-s  (min %.3g, max %.3g, %d runs)  %.0f bytes/grain\n",
