@@ -1,7 +1,7 @@
 # Every number and claim PAPER.md states, and how the report measures ours.
 # kind:
 #   value     ours +- error against the paper's number; agrees within `tol`
-#             (relative, default 0.10) or 2 standard errors
+#             (relative, default 0.10); outside it but within 2 standard errors: inconclusive
 #   abs       as value, with an absolute tolerance `tol`
 #   factor    order-of-magnitude claims ("about"): agrees within a factor `tol` (default 2)
 #   below     agrees when ours < threshold;  above: when ours > threshold

@@ -248,14 +248,16 @@ def verdict(c, v, err):
     diff = v - paper
     nsig = abs(diff) / err if np.isfinite(err) and err > 0 else NAN
     sig = f", {nsig:.1f} sigma" if np.isfinite(nsig) else ""
+    # Within the tolerance: agrees. Outside it but within 2 standard errors:
+    # the run is too short to tell (inconclusive), never "agrees".
     if kind == "abs":
         tol = c["tol"]
-        ok = abs(diff) <= tol or (np.isfinite(nsig) and nsig <= 2)
-        return ("agrees" if ok else "differs"), f"{diff:+.3g} (tolerance {tol:g}{sig})"
+        word = "agrees" if abs(diff) <= tol else ("inconclusive" if np.isfinite(nsig) and nsig <= 2 else "differs")
+        return word, f"{diff:+.3g} (tolerance {tol:g}{sig})"
     tol = c.get("tol", 0.10)
     rel = diff / paper
-    ok = abs(rel) <= tol or (np.isfinite(nsig) and nsig <= 2)
-    return ("agrees" if ok else "differs"), f"{100 * rel:+.0f} %{sig}"
+    word = "agrees" if abs(rel) <= tol else ("inconclusive" if np.isfinite(nsig) and nsig <= 2 else "differs")
+    return word, f"{100 * rel:+.0f} % (tolerance {100 * tol:.0f} %{sig})"
 
 
 def claims_table(d, claims):
@@ -385,7 +387,7 @@ table{border-collapse:collapse;margin:1em 0;font-size:0.85em}
 td,th{border:1px solid #bbb;padding:3px 6px;text-align:left;vertical-align:top}
 th{background:#eee} figure{margin:1.5em 0} img{max-width:100%}
 figcaption{font-size:0.9em;color:#333} .agrees{background:#dfd} .differs{background:#fdd}
-.na{background:#eee} .qualitative{background:#ffd} code{font-size:0.9em}
+.na{background:#eee} .qualitative{background:#ffd} .inconclusive{background:#fec} code{font-size:0.9em}
 """
 
 
@@ -401,10 +403,11 @@ def main():
     d = Data(a.root)
     claims = yaml.safe_load(open(a.claims))
     rows = claims_table(d, claims)
-    counts = {w: sum(r["verdict"] == w for r in rows) for w in ("agrees", "differs", "qualitative", "n/a")}
+    counts = {w: sum(r["verdict"] == w for r in rows) for w in ("agrees", "differs", "inconclusive", "qualitative", "n/a")}
     trs = []
     for r in rows:
-        cls = {"agrees": "agrees", "differs": "differs", "qualitative": "qualitative"}.get(r["verdict"], "na")
+        cls = {"agrees": "agrees", "differs": "differs", "qualitative": "qualitative",
+               "inconclusive": "inconclusive"}.get(r["verdict"], "na")
         trs.append(
             f'<tr class="{cls}" data-claim="{esc(r["id"])}"><td>{esc(r["figure"])}</td><td>{esc(r["run"])}</td>'
             f"<td>{esc(r['claim'])}</td><td>{fmt(r.get('paper'))}</td><td>{fmt(r['ours'])}</td>"
@@ -420,7 +423,8 @@ def main():
 <h1>Stress fluctuations in continuously sheared dense granular materials: reproduction ({esc(a.profile)} profile)</h1>
 <p>Zamankhan et al., Phys. Rev. E 60, 7149 (1999). Generated {esc(now)} on {esc(platform.node())}
 by <code>workflow/scripts/report.py</code>. Runs: {esc(' '.join(a.runs))}.
-Claims: {counts['agrees']} agree, {counts['differs']} differ, {counts['qualitative']} qualitative, {counts['n/a']} not measured.</p>
+Claims: {counts['agrees']} agree, {counts['differs']} differ, {counts['inconclusive']} inconclusive
+(outside the tolerance but within 2 standard errors), {counts['qualitative']} qualitative, {counts['n/a']} not measured.</p>
 {'<p><b>Reduced profile</b>: 1074 grains, 10 t*; the paper windows are clipped or mapped onto these short runs, so the comparison with the paper is a smoke test, not a result.</p>' if a.profile != 'paper' else ''}
 <h2>The paper's numbers beside ours</h2>
 <p>Errors: block averages (10 blocks) for time series, standard errors over frames for structure, fit
