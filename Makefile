@@ -1,5 +1,6 @@
 # The two commands of the README, and their parts.
 PYTHON := /usr/bin/python3
+SNAKEMAKE := /usr/bin/snakemake
 BUILD := build
 JOBS := 2
 
@@ -23,14 +24,17 @@ test: build
 test-cpp: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
+test-workflow: build
+	$(PYTHON) -m pytest -q tests/workflow
+
 # The whole paper at full size; ends with the path of the report.
 paper: build
-	snakemake --cores $(JOBS) --config profile=paper
+	$(SNAKEMAKE) --cores $(JOBS) --config profile=paper
 	@echo "report: $(CURDIR)/results/paper/report.html"
 
 # The reduced profile, as the tests run it.
 ci: build
-	snakemake --cores $(JOBS) --config profile=ci
+	$(SNAKEMAKE) --cores $(JOBS) --config profile=ci
 	@echo "report: $(CURDIR)/results/ci/report.html"
 
 clean:

@@ -5,12 +5,13 @@ target_include_directories(granular PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include $
 target_link_libraries(granular PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
                       ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
 target_link_libraries(granular PRIVATE valijson)
-target_compile_definitions(granular PUBLIC JSON_DIAGNOSTICS=1 ${HDF5_DEFINITIONS}
-                           GRANULAR_VERSION="${GRANULAR_GIT_VERSION}")
+target_compile_definitions(granular PUBLIC JSON_DIAGNOSTICS=1 ${HDF5_DEFINITIONS})
 # The scene schema is embedded at build time.
 file(READ ${GRANULAR_SCHEMA} GRANULAR_SCHEMA_TEXT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
-target_sources(granular PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp)
+# The version lives in one generated file, so a new commit recompiles only it.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/version_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version_text.cpp @ONLY)
+target_sources(granular PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp ${CMAKE_CURRENT_BINARY_DIR}/version_text.cpp)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GRANULAR_SCHEMA})
 
 foreach(app initialise shear)

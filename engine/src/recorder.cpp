@@ -112,7 +112,7 @@ void Recorder::write(const h5::File& f, const State& s, const CollisionLog& log,
   last.snap_v_ = snap_v_;
   last.snap_w_ = snap_w_;
   last.snap_image_ = snap_image_;
-  last.snapshot(T, s);
+  if (snap_time_.empty() || snap_time_.back() != time_value(T)) last.snapshot(T, s);  // no frame twice
   write_element(f, "/particles/grains/position", last.snap_time_, last.snap_r_, n);
   write_element(f, "/particles/grains/velocity", last.snap_time_, last.snap_v_, n);
   if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", last.snap_time_, last.snap_w_, n);

@@ -13,6 +13,8 @@
 
 namespace granular {
 
+extern const char* const version_text;
+
 int run_stage(int argc, char** argv, const StageSpec& spec,
               const std::function<int(const StageArgs&, const Scene&)>& body) {
   CLI::App app(spec.description, spec.name);
@@ -72,13 +74,13 @@ void write_provenance(const h5::File& f, const Scene& scene, const std::string& 
   h5::make_group(f, "/h5md/author");
   h5::write_attr(f, "/h5md", "version", std::vector<std::int64_t>{1, 1});
   h5::write_attr(f, "/h5md/creator", "name", std::string("granular-shear ") + stage);
-  h5::write_attr(f, "/h5md/creator", "version", std::string(GRANULAR_VERSION));
+  h5::write_attr(f, "/h5md/creator", "version", std::string(version_text));
   const char* user = std::getenv("USER");
   h5::write_attr(f, "/h5md/author", "name", std::string(user ? user : "unknown"));
   h5::make_group(f, "/parameters");
   h5::write_attr(f, "/parameters", "scene_json", scene.json.dump());
   h5::write_attr(f, "/parameters", "stage", stage);
-  h5::write_attr(f, "/parameters", "version", std::string(GRANULAR_VERSION));
+  h5::write_attr(f, "/parameters", "version", std::string(version_text));
   h5::write_attr(f, "/parameters", "input_sha256", input_path.empty() ? std::string() : sha256_of_file(input_path));
   h5::write_attr(f, "/parameters", "diameter", scene.diameter);
   h5::write_attr(f, "/parameters", "solid_fraction_definition",

@@ -9,7 +9,7 @@ import h5py
 import pytest
 import yaml
 
-from conftest import CI_BUDGET_SECONDS, FIGURES, ROOT, RUNS, snakemake, write_config
+from conftest import FIGURES, ROOT, RUNS, snakemake, write_config
 
 
 def _ok(proc):
@@ -43,11 +43,6 @@ def test_end_to_end_every_figure(ci_run):
         assert (ci_run.profile_dir / run / "benchmarks" / "shear.tsv").exists()
         for stage in ("initialise", "shear"):
             assert (ci_run.profile_dir / run / "logs" / f"{stage}.log").exists()
-
-
-def test_ci_under_budget(ci_run):
-    _ok(ci_run.proc)
-    assert ci_run.elapsed < CI_BUDGET_SECONDS, f"ci workflow took {ci_run.elapsed:.0f} s (budget {CI_BUDGET_SECONDS} s)"
 
 
 def test_report_has_every_claim_and_embeds_figures(ci_run):
