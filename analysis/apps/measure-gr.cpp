@@ -50,10 +50,7 @@ int main(int argc, char** argv) {
     }
     const RdfResult r = rdf.result();
 
-    AtomicOutput out(args.out);
-    {
-      const h5::File f = h5::File::create(out.temporary());
-      write_provenance(f, scene, "measure-gr", args.in);
+    write_output(args, scene, "measure-gr", [&](const h5::File& f) {
       h5::write(f, "/rdf/r_star", r.r_star);
       h5::write(f, "/rdf/g", r.g);
       h5::write(f, "/rdf/mean_count", r.mean_count);
@@ -70,8 +67,7 @@ int main(int argc, char** argv) {
       std::vector<double> centres(x.data(), x.data() + x.size());
       h5::write(f, "/projection/position", centres, {static_cast<hsize_t>(x.rows()), 3});
       h5::write_attr(f, "/projection", "time", times.back());
-    }
-    out.commit();
+    });
     std::cerr << "measure-gr " << scene.name << ": " << r.frames << " frames, g(sigma+) = " << contact_value(r)
               << " -> " << args.out << "\n";
     return 0;

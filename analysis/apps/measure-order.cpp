@@ -59,14 +59,10 @@ int main(int argc, char** argv) {
     // Displacements from the trajectory: classes at each origin from its own frame.
     const MsdSummary msd = measure_msd(in, analyse, scene, box, lo, hi, cfg["msd_origins"].get<int>());
 
-    AtomicOutput out(args.out);
-    {
-      const h5::File f = h5::File::create(out.temporary());
-      write_provenance(f, scene, "measure-order", args.in);
+    write_output(args, scene, "measure-order", [&](const h5::File& f) {
       order.write(f);
       write_msd(f, msd, scene);
-    }
-    out.commit();
+    });
     std::cerr << "measure-order " << scene.name << ": " << use.size() << " snapshots, " << order.summary() << "; "
               << msd.origins.size() << " MSD origins over " << msd.frames << " trajectory frames -> " << args.out
               << "\n";

@@ -85,10 +85,7 @@ int main(int argc, char** argv) {
     const Stft st = stft(q.value, fs, segment, hop, q.time.front() * seconds);  // times in s
     const auto sband = band("stft_band");
 
-    AtomicOutput out(args.out);
-    {
-      const h5::File f = h5::File::create(out.temporary());
-      write_provenance(f, scene, "spectra", args.in);
+    write_output(args, scene, "spectra", [&](const h5::File& f) {
       h5::write(f, "/pdf/P_star", h.centre);
       h5::write(f, "/pdf/density", h.density);
       h5::write(f, "/pdf/edges", h.edges);
@@ -128,8 +125,7 @@ int main(int argc, char** argv) {
       h5::write_attr(f, "/stft", "segment_samples", static_cast<std::int64_t>(segment));
       h5::write_attr(f, "/stft", "hop_samples", static_cast<std::int64_t>(hop));
       h5::write_attr(f, "/stft", "unit", std::string("2|X_k| / sum(w): a sinusoid of amplitude A peaks at A"));
-    }
-    out.commit();
+    });
     std::cerr << "spectra " << scene.name << ": " << m.count << " samples at " << fs << " Hz, mean P* " << m.mean
               << ", skewness " << m.skewness << " -> " << args.out << "\n";
     return 0;

@@ -27,17 +27,13 @@ int main(int argc, char** argv) {
       std::cerr << "initialise " << scene.name << ": solid fraction " << phi << " of " << scene.solid_fraction << "\n";
     });
     thermalise(scene, world);
-    AtomicOutput out(args.out);
-    {
-      h5::File f = h5::File::create(out.temporary());
-      write_provenance(f, scene, "initialise", "");
+    write_output(args, scene, "initialise", [&](const h5::File& f) {
       write_state_frame(f, scene, world.state, 0.0, 0.0);
       h5::make_group(f, "/packing");
       h5::write_attr(f, "/packing", "collisions", static_cast<std::int64_t>(report.collisions));
       h5::write_attr(f, "/packing", "largest_overlap", report.largest_overlap);
       h5::write_attr(f, "/packing", "rescales", static_cast<std::int64_t>(report.rescales));
-    }
-    out.commit();
+    });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "initialise " << scene.name << ": " << scene.count << " grains at solid fraction "
               << scene.solid_fraction << " in " << report.collisions << " collisions, " << seconds

@@ -111,17 +111,13 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   progress.update(engine.now() / per_unit, engine.log.collisions(), true);
   progress.finish();
 
-  AtomicOutput out(args.out);
-  {
-    h5::File f = h5::File::create(out.temporary());
-    write_provenance(f, scene, "shear", args.in);
+  write_output(args, scene, "shear", [&](const h5::File& f) {
     recorder.write(f, state, engine.log, engine.now());
     h5::write_attr(f, "/parameters", "cpu_seconds", cpu_total());
     h5::write_attr(f, "/parameters", "events", static_cast<std::int64_t>(engine.stats.events));
     h5::write_attr(f, "/parameters", "cell_crossings", static_cast<std::int64_t>(engine.stats.cell_crossings));
     h5::write_attr(f, "/parameters", "stale_events", static_cast<std::int64_t>(engine.stats.stale));
-  }
-  out.commit();
+  });
   std::error_code ec;
   std::filesystem::remove(checkpoint, ec);
   std::cerr << "shear " << scene.name << ": " << engine.log.collisions() << " collisions to t = " << engine.now()

@@ -69,6 +69,17 @@ void AtomicOutput::commit() {
   committed_ = true;
 }
 
+void write_output(const StageArgs& args, const Scene& scene, const std::string& stage,
+                  const std::function<void(const h5::File&)>& fill) {
+  AtomicOutput out(args.out);
+  {
+    const h5::File f = h5::File::create(out.temporary());
+    write_provenance(f, scene, stage, args.in);
+    fill(f);
+  }
+  out.commit();
+}
+
 void write_provenance(const h5::File& f, const Scene& scene, const std::string& stage, const std::string& input_path) {
   h5::make_group(f, "/h5md/creator");
   h5::make_group(f, "/h5md/author");

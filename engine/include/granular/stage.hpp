@@ -45,6 +45,11 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+// Writes --out atomically: a temporary file with the provenance, filled by
+// `fill`, renamed only when complete.
+void write_output(const StageArgs& args, const Scene& scene, const std::string& stage,
+                  const std::function<void(const h5::File&)>& fill);
+
 // /h5md (H5MD 1.1 header) and /parameters attributes: scene_json, stage,
 // version, input_sha256 (empty without an input).
 void write_provenance(const h5::File& f, const Scene& scene, const std::string& stage, const std::string& input_path);
