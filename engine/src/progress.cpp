@@ -29,7 +29,7 @@ void Progress::update(double value, std::uint64_t collisions, bool force) {
   const auto now = std::chrono::steady_clock::now();
   if (marks_.empty() || now - marks_.back().when > std::chrono::seconds(1)) marks_.push_back({now, value, collisions});
   while (marks_.size() > 2 && now - marks_.front().when > std::chrono::seconds(60)) marks_.pop_front();
-  const auto interval = terminal_ ? std::chrono::seconds(1) : std::chrono::seconds(30);
+  const auto interval = terminal_ ? std::chrono::seconds(1) : std::chrono::seconds(10);
   if (!force && now - last_print_ < interval) return;
   last_print_ = now;
   const Mark& first = marks_.front();
@@ -40,10 +40,11 @@ void Progress::update(double value, std::uint64_t collisions, bool force) {
   if (std::isfinite(end_value_) && speed > 0) eta = (end_value_ - value) / speed;
   if (end_collisions_ != std::numeric_limits<std::uint64_t>::max() && rate > 0)
     eta = std::min(eta, (end_collisions_ - static_cast<double>(collisions)) / rate);
-  std::fprintf(stderr, "%s%s: %s %.4g%s%s, %.3g collisions, %.3g collisions/s, ETA %s%s", terminal_ ? "\r" : "",
-               label_.c_str(), unit_.c_str(), value, std::isfinite(end_value_) ? " of " : "",
-               std::isfinite(end_value_) ? std::to_string(end_value_).c_str() : "", static_cast<double>(collisions),
-               rate, format_duration(eta).c_str(), terminal_ ? "   " : "\n");
+  char end[32] = "";
+  if (std::isfinite(end_value_)) std::snprintf(end, sizeof end, " of %.4g", end_value_);
+  std::fprintf(stderr, "%s%s: %s %.4g%s, %.3g collisions, %.3g collisions/s, ETA %s%s", terminal_ ? "\r" : "",
+               label_.c_str(), unit_.c_str(), value, end, static_cast<double>(collisions), rate,
+               format_duration(eta).c_str(), terminal_ ? "   " : "\n");
   std::fflush(stderr);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Progress of a long run on stderr: a live line on a terminal, a plain line
-// every half minute otherwise. Rates are rolling (the last minute), not
+// every ten seconds otherwise. Rates are rolling (the last minute), not
 // averages since the start.
 #include <chrono>
 #include <cstdint>
