@@ -111,8 +111,8 @@ void Engine<Rule>::start(double T) {
 
 template <class Rule>
 void Engine<Rule>::rescale(double factor) {
+  for (int i = 0; i < state_.size(); ++i) sync(i);  // predict() reads positions at now()
   for (int i = 0; i < state_.grains; ++i) {
-    sync(i);
     state_.v.col(i) *= factor;
     if constexpr (Rule::has_spin) state_.w.col(i) *= factor;
     ++state_.counter[i];
@@ -120,6 +120,7 @@ void Engine<Rule>::rescale(double factor) {
   for (int i = 0; i < state_.size(); ++i) predict(i);
 }
 
+// Particle i must be at now() (synced); its partners are moved on the fly.
 template <class Rule>
 void Engine<Rule>::predict(int i) {
   const Vec3 ri = state_.r.col(i), vi = state_.v.col(i);
