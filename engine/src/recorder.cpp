@@ -27,20 +27,20 @@ Recorder::Recorder(const Scene& scene) : scene_(scene) {
 }
 
 double Recorder::next_time() const {
-  double t = (samples_ + 1) * scene_.sample_interval;
-  if (snapshots_ < scene_.snapshot_times.size()) t = std::min(t, scene_.snapshot_times[snapshots_]);
-  if (scene_.trajectory_interval) t = std::min(t, frames_ * *scene_.trajectory_interval);
+  double t = next_sample();
+  if (next_snapshot() < scene_.snapshot_times.size()) t = std::min(t, scene_.snapshot_times[next_snapshot()]);
+  if (scene_.trajectory_interval) t = std::min(t, next_frame());
   return t;
 }
 
 void Recorder::observe(double T, const State& s, const CollisionLog& log) {
-  if (scene_.trajectory_interval && frames_ * *scene_.trajectory_interval <= T) trajectory_frame(T, s);
-  if (snapshots_ < scene_.snapshot_times.size() && scene_.snapshot_times[snapshots_] <= T) snapshot(T, s);
-  if ((samples_ + 1) * scene_.sample_interval <= T) sample(T, s, log);
+  if (scene_.trajectory_interval && next_frame() <= T) trajectory_frame(T, s);
+  if (next_snapshot() < scene_.snapshot_times.size() && scene_.snapshot_times[next_snapshot()] <= T)
+    snapshots_.append(time_value(T), T, s);
+  if (next_sample() <= T) sample(T, s, log);
 }
 
 void Recorder::sample(double T, const State& s, const CollisionLog& log) {
-  ++samples_;
   const int n = s.grains;
   const double dt = T - last_time_;
   double ke = 0, ke_rot = 0, fluct = 0;
@@ -83,19 +83,17 @@ void Recorder::sample(double T, const State& s, const CollisionLog& log) {
   last_wall_ = log.wall_momentum;
 }
 
-void Recorder::snapshot(double T, const State& s) {
-  ++snapshots_;
-  snap_time_.push_back(time_value(T));
-  Eigen::Matrix3Xd r(3, s.grains);
-  for (int i = 0; i < s.grains; ++i) r.col(i) = s.position_at(i, T);
-  append_columns(snap_r_, r, s.grains);
-  append_columns(snap_v_, s.v, s.grains);
-  if (s.has_spin()) append_columns(snap_w_, s.w, s.grains);
-  snap_image_.insert(snap_image_.end(), s.image.data(), s.image.data() + 3 * s.grains);
+void Recorder::Frames::append(double time_value, double T, const State& s) {
+  time.push_back(time_value);
+  Eigen::Matrix3Xd at(3, s.grains);
+  for (int i = 0; i < s.grains; ++i) at.col(i) = s.position_at(i, T);
+  append_columns(r, at, s.grains);
+  append_columns(v, s.v, s.grains);
+  if (s.has_spin()) append_columns(w, s.w, s.grains);
+  image.insert(image.end(), s.image.data(), s.image.data() + 3 * s.grains);
 }
 
 void Recorder::trajectory_frame(double T, const State& s) {
-  ++frames_;
   traj_time_.push_back(time_value(T));
   for (int i = 0; i < s.grains; ++i) {
     const Vec3 r = s.position_at(i, T);
@@ -105,18 +103,13 @@ void Recorder::trajectory_frame(double T, const State& s) {
 
 void Recorder::write(const h5::File& f, const State& s, const CollisionLog& log, double T) const {
   const std::size_t n = static_cast<std::size_t>(s.grains);
-  // Snapshots, then the final state as the last frame (the trajectory is not copied).
-  Recorder last(scene_);
-  last.snap_time_ = snap_time_;
-  last.snap_r_ = snap_r_;
-  last.snap_v_ = snap_v_;
-  last.snap_w_ = snap_w_;
-  last.snap_image_ = snap_image_;
-  if (snap_time_.empty() || snap_time_.back() != time_value(T)) last.snapshot(T, s);  // no frame twice
-  write_element(f, "/particles/grains/position", last.snap_time_, last.snap_r_, n);
-  write_element(f, "/particles/grains/velocity", last.snap_time_, last.snap_v_, n);
-  if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", last.snap_time_, last.snap_w_, n);
-  write_element(f, "/particles/grains/image", last.snap_time_, last.snap_image_, n);
+  // Snapshots, then the final state as the last frame (no frame twice).
+  Frames frames = snapshots_;
+  if (frames.time.empty() || frames.time.back() != time_value(T)) frames.append(time_value(T), T, s);
+  write_element(f, "/particles/grains/position", frames.time, frames.r, n);
+  write_element(f, "/particles/grains/velocity", frames.time, frames.v, n);
+  if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", frames.time, frames.w, n);
+  write_element(f, "/particles/grains/image", frames.time, frames.image, n);
   write_boxes(f, scene_);
   h5::write_attr(f, "/particles/grains", "diameter", scene_.diameter);
   if (s.walls() > 0) {
@@ -179,27 +172,22 @@ void Recorder::write(const h5::File& f, const State& s, const CollisionLog& log,
 
 void Recorder::save(const h5::File& f, const std::string& g) const {
   for (const auto& [name, values] : series_) h5::write(f, g + "/series/" + name, values);
-  h5::write(f, g + "/counters", std::vector<std::uint64_t>{samples_, snapshots_, frames_});
   h5::write(f, g + "/last", std::vector<double>{last_time_, last_virial_, last_wall_[0].x(), last_wall_[0].y(),
                                               last_wall_[0].z(), last_wall_[1].x(), last_wall_[1].y(),
                                               last_wall_[1].z()});
   h5::write(f, g + "/profile_sum", profile_sum_);
   h5::write(f, g + "/profile_count", profile_count_);
-  h5::write(f, g + "/snap_time", snap_time_);
-  h5::write(f, g + "/snap_r", snap_r_);
-  h5::write(f, g + "/snap_v", snap_v_);
-  h5::write(f, g + "/snap_w", snap_w_);
-  h5::write(f, g + "/snap_image", snap_image_);
+  h5::write(f, g + "/snap_time", snapshots_.time);
+  h5::write(f, g + "/snap_r", snapshots_.r);
+  h5::write(f, g + "/snap_v", snapshots_.v);
+  h5::write(f, g + "/snap_w", snapshots_.w);
+  h5::write(f, g + "/snap_image", snapshots_.image);
   h5::write(f, g + "/traj_time", traj_time_);
   h5::write(f, g + "/traj_r", traj_r_);
 }
 
 void Recorder::load(const h5::File& f, const std::string& g) {
   for (auto& [name, values] : series_) values = h5::read<double>(f, g + "/series/" + name);
-  auto counters = h5::read<std::uint64_t>(f, g + "/counters");
-  samples_ = counters.at(0);
-  snapshots_ = counters.at(1);
-  frames_ = counters.at(2);
   auto last = h5::read<double>(f, g + "/last");
   last_time_ = last.at(0);
   last_virial_ = last.at(1);
@@ -207,11 +195,11 @@ void Recorder::load(const h5::File& f, const std::string& g) {
   last_wall_[1] = Vec3(last.at(5), last.at(6), last.at(7));
   profile_sum_ = h5::read<double>(f, g + "/profile_sum");
   profile_count_ = h5::read<double>(f, g + "/profile_count");
-  snap_time_ = h5::read<double>(f, g + "/snap_time");
-  snap_r_ = h5::read<double>(f, g + "/snap_r");
-  snap_v_ = h5::read<double>(f, g + "/snap_v");
-  snap_w_ = h5::read<double>(f, g + "/snap_w");
-  snap_image_ = h5::read<std::int32_t>(f, g + "/snap_image");
+  snapshots_.time = h5::read<double>(f, g + "/snap_time");
+  snapshots_.r = h5::read<double>(f, g + "/snap_r");
+  snapshots_.v = h5::read<double>(f, g + "/snap_v");
+  snapshots_.w = h5::read<double>(f, g + "/snap_w");
+  snapshots_.image = h5::read<std::int32_t>(f, g + "/snap_image");
   traj_time_ = h5::read<double>(f, g + "/traj_time");
   traj_r_ = h5::read<float>(f, g + "/traj_r");
 }

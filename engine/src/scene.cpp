@@ -223,6 +223,7 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   if (!r["trajectory"].is_null()) s.trajectory_interval = s.seconds(r["trajectory"], "/run/trajectory");
   s.checkpoint_seconds = r["checkpoint_seconds"];
   s.profile_bins = r["profile_bins"];
+  s.free_times = r["free_times"];
   return s;
 }
 

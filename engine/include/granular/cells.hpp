@@ -41,6 +41,18 @@ class CellGrid {
   std::vector<std::int32_t> head_, next_, prev_, cell_;
 
  private:
+  // Cell index k along side d, wrapped if periodic: false if off the grid.
+  bool neighbour(int d, int k, int& wrapped, double& shift) const {
+    shift = 0;
+    if (k < 0 || k >= n_[d]) {
+      if (!periodic_[d]) return false;
+      shift = k < 0 ? -extent_[d] : extent_[d];
+      k = (k + n_[d]) % n_[d];
+    }
+    wrapped = k;
+    return true;
+  }
+
   std::array<int, 3> n_{1, 1, 1};
   std::array<bool, 3> periodic_{true, true, true};
   Vec3 lo_ = Vec3::Zero(), extent_ = Vec3::Ones(), width_ = Vec3::Ones();
@@ -50,33 +62,16 @@ template <class F>
 void CellGrid::for_neighbours(int c, F&& f) const {
   // Where a neighbour cell wraps around a periodic side, its particles are
   // seen through the image one box length away: f(j, shift) gets r_j + shift.
-  const auto [cx, cy, cz] = coords(c);
+  const auto k = coords(c);
+  std::array<int, 3> at{};
+  Vec3 shift;
   for (int dz = -1; dz <= 1; ++dz) {
-    int z = cz + dz;
-    double sz = 0;
-    if (z < 0 || z >= n_[2]) {
-      if (!periodic_[2]) continue;
-      sz = z < 0 ? -extent_[2] : extent_[2];
-      z = (z + n_[2]) % n_[2];
-    }
+    if (!neighbour(2, k[2] + dz, at[2], shift[2])) continue;
     for (int dy = -1; dy <= 1; ++dy) {
-      int y = cy + dy;
-      double sy = 0;
-      if (y < 0 || y >= n_[1]) {
-        if (!periodic_[1]) continue;
-        sy = y < 0 ? -extent_[1] : extent_[1];
-        y = (y + n_[1]) % n_[1];
-      }
+      if (!neighbour(1, k[1] + dy, at[1], shift[1])) continue;
       for (int dx = -1; dx <= 1; ++dx) {
-        int x = cx + dx;
-        double sx = 0;
-        if (x < 0 || x >= n_[0]) {
-          if (!periodic_[0]) continue;
-          sx = x < 0 ? -extent_[0] : extent_[0];
-          x = (x + n_[0]) % n_[0];
-        }
-        const Vec3 shift(sx, sy, sz);
-        for (int j = head_[index(x, y, z)]; j >= 0; j = next_[j]) f(j, shift);
+        if (!neighbour(0, k[0] + dx, at[0], shift[0])) continue;
+        for (int j = head_[index(at[0], at[1], at[2])]; j >= 0; j = next_[j]) f(j, shift);
       }
     }
   }

@@ -36,17 +36,24 @@ class Recorder {
 
  private:
   void sample(double T, const State& s, const CollisionLog& log);
-  void snapshot(double T, const State& s);
   void trajectory_frame(double T, const State& s);
+  // What is due next, counted from what was recorded.
+  double next_sample() const { return (series_.at("time").size() + 1) * scene_.sample_interval; }
+  std::size_t next_snapshot() const { return snapshots_.time.size(); }
+  double next_frame() const { return traj_time_.size() * *scene_.trajectory_interval; }
 
   const Scene& scene_;
-  std::uint64_t samples_ = 0, snapshots_ = 0, frames_ = 0;
   std::map<std::string, std::vector<double>> series_;
   double last_time_ = 0, last_virial_ = 0;
   std::array<Vec3, 2> last_wall_{Vec3::Zero(), Vec3::Zero()};
   std::vector<double> profile_sum_, profile_count_;
-  std::vector<double> snap_time_, snap_r_, snap_v_, snap_w_;
-  std::vector<std::int32_t> snap_image_;
+  // Full snapshots: positions at their time, velocities, spins, images.
+  struct Frames {
+    std::vector<double> time, r, v, w;
+    std::vector<std::int32_t> image;
+    void append(double time_value, double T, const State& s);
+  };
+  Frames snapshots_;
   std::vector<double> traj_time_;
   std::vector<float> traj_r_;  // unwrapped positions
 };

@@ -55,6 +55,7 @@ struct Scene {
   std::optional<double> trajectory_interval;
   double checkpoint_seconds = 300;
   int profile_bins = 20;
+  bool free_times = true;  // record the per-grain free-time distribution
 
   bool couette() const { return kind == GeometryKind::Couette; }
   // The shear rate 2U/Lz, or 0 (periodic or still walls).
