@@ -27,24 +27,29 @@ Scene bench_scene(int n, double phi, bool rough) {
 }
 
 template <class Rule>
-double rate_once(const World& packed, Rule rule, std::uint64_t collisions, std::size_t& bytes) {
+double rate_once(const World& packed, Rule rule, std::uint64_t collisions, double skin, std::size_t& bytes) {
   World w = packed;
-  Engine<Rule> engine(w.geometry, w.state, rule);
+  Engine<Rule> engine(w.geometry, w.state, rule, std::nullopt, skin);
   engine.start(0.0);
   engine.run(kNever, collisions / 10, ~0ull);  // settle
   const std::uint64_t c0 = engine.log.collisions();
+  const EngineStats s0 = engine.stats;
   const std::clock_t start = std::clock();
   engine.run(kNever, c0 + collisions, ~0ull);
   const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
   const State& s = w.state;
   bytes = sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
           sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() +
-          sizeof(std::int32_t) * (engine.cells().head_.size() + 3 * engine.cells().next_.size()) +
-          (sizeof(Event) + 2 * sizeof(std::int32_t)) * engine.queue().events().size();
+          engine.bytes();
+  const double per = 1.0 / double(engine.log.collisions() - c0);
+  std::fprintf(stderr, "  per collision: %.3f events, %.3f neighbourhood updates, %.3f stale\n",
+               per * double(engine.stats.events - s0.events),
+               per * double(engine.stats.neighbourhood_updates - s0.neighbourhood_updates),
+               per * double(engine.stats.stale - s0.stale));
   return (engine.log.collisions() - c0) / cpu;
 }
 
-void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats) {
+void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats, double skin) {
   Scene scene = bench_scene(n, phi, rough);
   World packed = make_world(scene);  // one packing, timed runs from it
   compress(scene, packed);
@@ -52,8 +57,8 @@ void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats)
   std::vector<double> rates;
   std::size_t bytes = 0;
   for (int k = 0; k < repeats; ++k) {
-    if (rough) rates.push_back(rate_once(packed, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, collisions, bytes));
-    else rates.push_back(rate_once(packed, Smooth<ConstantRestitution>{{1.0}}, collisions, bytes));
+    if (rough) rates.push_back(rate_once(packed, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, collisions, skin, bytes));
+    else rates.push_back(rate_once(packed, Smooth<ConstantRestitution>{{1.0}}, collisions, skin, bytes));
   }
   std::sort(rates.begin(), rates.end());
   std::printf("%-7s N=%-6d phi=%.3f  median %.3g collisions/CPU-s  (min %.3g, max %.3g, %d runs)  %.0f bytes/grain\n",
@@ -67,7 +72,7 @@ void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats)
 int main(int argc, char** argv) {
   CLI::App app("Engine benchmark: collisions per CPU-second (median of repeats) and bytes per grain.", "engine-bench");
   int n = 0, repeats = 5;
-  double phi = 0.5;
+  double phi = 0.5, skin = kDefaultSkin;
   std::string rule = "smooth";
   std::uint64_t collisions = 5000000;
   app.add_option("--n", n, "grains (0: the standard table)");
@@ -75,13 +80,14 @@ int main(int argc, char** argv) {
   app.add_option("--rule", rule, "smooth or walton")->check(CLI::IsMember({"smooth", "walton"}));
   app.add_option("--collisions", collisions, "collisions timed per run");
   app.add_option("--repeats", repeats, "runs per point");
+  app.add_option("--skin", skin, "neighbourhood skin, in diameters");
   CLI11_PARSE(app, argc, argv);
   if (n > 0) {
-    bench(n, phi, rule == "walton", collisions, repeats);
+    bench(n, phi, rule == "walton", collisions, repeats, skin);
     return 0;
   }
   for (int size : {4000, 32000})
-    for (double f : {0.5, 0.58}) bench(size, f, false, collisions, repeats);
-  bench(4000, 0.565, true, collisions, repeats);
+    for (double f : {0.5, 0.58}) bench(size, f, false, collisions, repeats, skin);
+  bench(4000, 0.565, true, collisions, repeats, skin);
   return 0;
 }

@@ -41,7 +41,7 @@ void load_state(const h5::File& f, State& s) {
 void save_log(const h5::File& f, const CollisionLog& log, const EngineStats& stats) {
   const std::string g = "/checkpoint/log/";
   h5::write(f, g + "counts", std::vector<std::uint64_t>{log.grain_grain, log.grain_wall, log.grain_plane,
-                                                       stats.events, stats.cell_crossings, stats.stale,
+                                                       stats.events, stats.neighbourhood_updates, stats.stale,
                                                        log.free_times.samples});
   h5::write(f, g + "sums", std::vector<double>{log.virial, log.wall_momentum[0].x(), log.wall_momentum[0].y(),
                                                log.wall_momentum[0].z(), log.wall_momentum[1].x(),
@@ -58,7 +58,7 @@ void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats) {
   log.grain_wall = c.at(1);
   log.grain_plane = c.at(2);
   stats.events = c.at(3);
-  stats.cell_crossings = c.at(4);
+  stats.neighbourhood_updates = c.at(4);
   stats.stale = c.at(5);
   log.free_times.samples = c.at(6);
   log.virial = s.at(0);
@@ -68,23 +68,14 @@ void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats) {
   log.free_times.counts = h5::read<std::uint64_t>(f, g + "free_times");
 }
 
-void save_cells(const h5::File& f, const CellGrid& cells) {
-  h5::write(f, "/checkpoint/cells/head", cells.head_);
-  h5::write(f, "/checkpoint/cells/next", cells.next_);
-  h5::write(f, "/checkpoint/cells/prev", cells.prev_);
-  h5::write(f, "/checkpoint/cells/cell", cells.cell_);
+void save_neighbourhoods(const h5::File& f, const Neighbourhoods& near) {
+  h5::write(f, "/checkpoint/neighbourhoods/centre", flat(near.centre));
+  h5::write(f, "/checkpoint/neighbourhoods/reach", flat(near.reach));
 }
 
-void load_cells(const h5::File& f, CellGrid& cells) {
-  auto check = [&](const std::string& name, std::vector<std::int32_t>& into) {
-    auto v = h5::read<std::int32_t>(f, "/checkpoint/cells/" + name);
-    if (v.size() != into.size()) throw InputError(f.path() + ": /checkpoint/cells/" + name + ": wrong size");
-    into = std::move(v);
-  };
-  check("head", cells.head_);
-  check("next", cells.next_);
-  check("prev", cells.prev_);
-  check("cell", cells.cell_);
+void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::VectorXd& reach) {
+  unflat(f, "/checkpoint/neighbourhoods/centre", centre);
+  unflat(f, "/checkpoint/neighbourhoods/reach", reach);
 }
 
 void save_events(const h5::File& f, const std::vector<Event>& events) {

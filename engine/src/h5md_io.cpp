@@ -43,14 +43,21 @@ std::vector<double> columns(const Eigen::Matrix3Xd& m, int first, int count) {
 }  // namespace
 
 void write_state_frame(const h5::File& f, const Scene& scene, const State& s, double T, double time_value) {
+  // Walls stay in their planes: only x and y wrap for them.
+  const std::array<bool, 3> periodic{true, true, !scene.couette()};
+  const Eigen::Vector3d box(scene.box[0], scene.box[1], scene.box[2]);
   Eigen::Matrix3Xd r(3, s.size());
-  for (int i = 0; i < s.size(); ++i) r.col(i) = s.position_at(i, T);
+  Image3 images = s.image;
+  for (int i = 0; i < s.size(); ++i) {
+    r.col(i) = s.position_at(i, T);
+    wrap_periodic(r.col(i), images.col(i), box, periodic);
+  }
   const std::vector<double> times{time_value};
   const int ng = s.grains, nw = s.walls();
   write_element(f, "/particles/grains/position", times, columns(r, 0, ng), ng);
   write_element(f, "/particles/grains/velocity", times, columns(s.v, 0, ng), ng);
   if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", times, columns(s.w, 0, ng), ng);
-  const std::int32_t* img = s.image.data();
+  const std::int32_t* img = images.data();
   write_element(f, "/particles/grains/image", times, std::vector<std::int32_t>(img, img + 3 * ng), ng);
   if (nw > 0) {
     write_element(f, "/particles/walls/position", times, columns(r, ng, nw), nw);

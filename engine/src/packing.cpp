@@ -66,7 +66,7 @@ PackingReport compress(const Scene& scene, World& world, const std::function<voi
 double largest_overlap(const World& world, double sigma, double T) {
   const State& s = world.state;
   const Geometry& g = world.geometry;
-  CellGrid cells = make_cells(g, sigma, s.size());
+  CellGrid cells = make_cells(g, sigma, sigma, s.size());
   for (int i = 0; i < s.size(); ++i) cells.insert(i, cells.locate(s.position_at(i, T)));
   double worst = 0;
   for (int i = 0; i < s.grains; ++i) {

@@ -36,7 +36,7 @@ double Recorder::next_time() const {
 void Recorder::observe(double T, const State& s, const CollisionLog& log) {
   if (scene_.trajectory_interval && next_frame() <= T) trajectory_frame(T, s);
   if (next_snapshot() < scene_.snapshot_times.size() && scene_.snapshot_times[next_snapshot()] <= T)
-    snapshots_.append(time_value(T), T, s);
+    snapshots_.append(time_value(T), T, s, scene_);
   if (next_sample() <= T) sample(T, s, log);
 }
 
@@ -83,14 +83,20 @@ void Recorder::sample(double T, const State& s, const CollisionLog& log) {
   last_wall_ = log.wall_momentum;
 }
 
-void Recorder::Frames::append(double time_value, double T, const State& s) {
+void Recorder::Frames::append(double time_value, double T, const State& s, const Scene& scene) {
+  const std::array<bool, 3> periodic{true, true, !scene.couette()};
+  const Eigen::Vector3d box(scene.box[0], scene.box[1], scene.box[2]);
   time.push_back(time_value);
   Eigen::Matrix3Xd at(3, s.grains);
-  for (int i = 0; i < s.grains; ++i) at.col(i) = s.position_at(i, T);
+  Image3 images = s.image.leftCols(s.grains);
+  for (int i = 0; i < s.grains; ++i) {
+    at.col(i) = s.position_at(i, T);
+    wrap_periodic(at.col(i), images.col(i), box, periodic);
+  }
   append_columns(r, at, s.grains);
   append_columns(v, s.v, s.grains);
   if (s.has_spin()) append_columns(w, s.w, s.grains);
-  image.insert(image.end(), s.image.data(), s.image.data() + 3 * s.grains);
+  image.insert(image.end(), images.data(), images.data() + 3 * s.grains);
 }
 
 void Recorder::trajectory_frame(double T, const State& s) {
@@ -105,7 +111,7 @@ void Recorder::write(const h5::File& f, const State& s, const CollisionLog& log,
   const std::size_t n = static_cast<std::size_t>(s.grains);
   // Snapshots, then the final state as the last frame (no frame twice).
   Frames frames = snapshots_;
-  if (frames.time.empty() || frames.time.back() != time_value(T)) frames.append(time_value(T), T, s);
+  if (frames.time.empty() || frames.time.back() != time_value(T)) frames.append(time_value(T), T, s, scene_);
   write_element(f, "/particles/grains/position", frames.time, frames.r, n);
   write_element(f, "/particles/grains/velocity", frames.time, frames.v, n);
   if (s.has_spin()) write_element(f, "/particles/grains/angular_velocity", frames.time, frames.w, n);

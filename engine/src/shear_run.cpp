@@ -115,7 +115,7 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
     recorder.write(f, state, engine.log, engine.now());
     h5::write_attr(f, "/parameters", "cpu_seconds", cpu_total());
     h5::write_attr(f, "/parameters", "events", static_cast<std::int64_t>(engine.stats.events));
-    h5::write_attr(f, "/parameters", "cell_crossings", static_cast<std::int64_t>(engine.stats.cell_crossings));
+    h5::write_attr(f, "/parameters", "neighbourhood_updates", static_cast<std::int64_t>(engine.stats.neighbourhood_updates));
     h5::write_attr(f, "/parameters", "stale_events", static_cast<std::int64_t>(engine.stats.stale));
   });
   std::error_code ec;

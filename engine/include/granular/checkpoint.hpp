@@ -1,6 +1,6 @@
 #pragma once
 // A checkpoint is the whole state of a run, exactly: particles with their
-// local times, the cell lists in their order, every pending event, the
+// local times, the neighbourhoods (the lists follow from them), every pending event, the
 // collision log and the recorder. Taking one changes nothing, so a resumed
 // run ends bit-identical to an uninterrupted one.
 #include <string>
@@ -16,8 +16,8 @@ void save_state(const h5::File& f, const State& s);
 void load_state(const h5::File& f, State& s);
 void save_log(const h5::File& f, const CollisionLog& log, const EngineStats& stats);
 void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats);
-void save_cells(const h5::File& f, const CellGrid& cells);
-void load_cells(const h5::File& f, CellGrid& cells);
+void save_neighbourhoods(const h5::File& f, const Neighbourhoods& near);
+void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::VectorXd& reach);
 void save_events(const h5::File& f, const std::vector<Event>& events);
 std::vector<Event> load_events(const h5::File& f);
 

@@ -18,7 +18,7 @@ void save_checkpoint(const std::string& path, const std::string& scene_json, con
     h5::write_attr(f, "/checkpoint", "now", engine.now());
     h5::write_attr(f, "/checkpoint", "cpu_seconds", cpu_seconds);
     save_state(f, engine.state());
-    save_cells(f, engine.cells());
+    save_neighbourhoods(f, engine.neighbourhoods());
     save_events(f, engine.queue().events());
     save_log(f, engine.log, engine.stats);
     recorder.save(f, "/checkpoint/recorder");
@@ -33,9 +33,10 @@ double load_checkpoint(const std::string& path, const std::string& scene_json, E
   if (h5::read_attr_string(f, "/checkpoint", "scene_json") != scene_json)
     throw InputError(path + ": /checkpoint@scene_json: the checkpoint was made for another scene; remove it to start again");
   load_state(f, state);
-  CellGrid cells = engine.cells();
-  load_cells(f, cells);
-  engine.restore(h5::read_attr_double(f, "/checkpoint", "now"), std::move(cells), load_events(f));
+  Eigen::Matrix3Xd centre = engine.neighbourhoods().centre;
+  Eigen::VectorXd reach = engine.neighbourhoods().reach;
+  load_neighbourhoods(f, centre, reach);
+  engine.restore(h5::read_attr_double(f, "/checkpoint", "now"), centre, reach, load_events(f));
   load_log(f, engine.log, engine.stats);
   recorder.load(f, "/checkpoint/recorder");
   return h5::read_attr_double(f, "/checkpoint", "cpu_seconds");

@@ -2,6 +2,8 @@
 // The event loop: one earliest event per particle in a heap, invalidated by
 // per-particle counters, never by searching the queue. A template over the
 // collision rule, so a smooth scene runs without a single spin operation.
+// Partners come from neighbourhood lists (neighbourhoods.hpp); the cells are
+// only used to rebuild a particle's list when it leaves its neighbourhood.
 #include <optional>
 
 #include "granular/cells.hpp"
@@ -9,22 +11,28 @@
 #include "granular/collision_rules.hpp"
 #include "granular/event_queue.hpp"
 #include "granular/geometry.hpp"
+#include "granular/neighbourhoods.hpp"
 #include "granular/prediction.hpp"
 
 namespace granular {
 
 struct EngineStats {
-  std::uint64_t events = 0, cell_crossings = 0, stale = 0;
+  std::uint64_t events = 0, neighbourhood_updates = 0, stale = 0;
 };
 
 enum class StopReason { Time, Collisions, Budget };
 
+// Neighbourhoods reach this fraction of a diameter beyond contact: a wider
+// skin means fewer updates but more partners per prediction.
+constexpr double kDefaultSkin = 0.3;
+
 template <class Rule>
 class Engine {
  public:
-  Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc = std::nullopt);
+  Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc = std::nullopt,
+         double skin = kDefaultSkin);
 
-  // Moves every particle to time T, fills the cells and predicts every event.
+  // Moves every particle to time T, builds the neighbourhoods and predicts every event.
   void start(double T);
   // Compression: contact distance `sigma` at the current time, growing at `rate`.
   void set_growth(double sigma, double rate);
@@ -38,15 +46,18 @@ class Engine {
   double contact_distance() const { return sigma_ + growth_ * (now_ - sigma_time_); }
   const Geometry& geometry() const { return geometry_; }
   const State& state() const { return state_; }
+  const Neighbourhoods& neighbourhoods() const { return near_; }
   const CellGrid& cells() const { return cells_; }
   const EventQueue& queue() const { return queue_; }
   const Rule& rule() const { return rule_; }
-  // Checkpoints restore these exactly.
-  void restore(double now, CellGrid cells, std::vector<Event> events) {
-    now_ = now;
-    cells_ = std::move(cells);
-    queue_.rebuild(std::move(events));
+  // Memory of the engine's own arrays (cells, lists, queue, flight copies).
+  std::size_t bytes() const {
+    return sizeof(std::int32_t) * (cells_.head_.size() + 3 * cells_.next_.size()) + near_.bytes() +
+           (sizeof(Event) + sizeof(double) + 2 * sizeof(std::int32_t)) * queue_.events().size() +
+           sizeof(Flight) * flight_.size();
   }
+  // Checkpoints restore these exactly; the lists and cells follow from them.
+  void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events);
 
   CollisionLog log;
   EngineStats stats;
@@ -55,10 +66,22 @@ class Engine {
   void sync(int i) {
     state_.r.col(i) += state_.v.col(i) * (now_ - state_.t[i]);
     state_.t[i] = now_;
+    mirror(i);
   }
+  // What a prediction reads of a partner, in one cache line: a copy of the
+  // state, refreshed at every change of particle i.
+  struct alignas(64) Flight {
+    Vec3 r;
+    double t;
+    Vec3 v;
+    std::uint32_t counter;
+  };
+  void mirror(int i) { flight_[i] = Flight{state_.r.col(i), state_.t[i], state_.v.col(i), state_.counter[i]}; }
   void predict(int i);
   void process(int i, const Event& e);
-  void cross(int i, int code);
+  // i left its neighbourhood: a new one around where it is now.
+  void renew(int i);
+  void link_near(int i, bool all);
   void collide(int a, int b);
   void hit_plane(int a, int side);
   void note_collision(int a) {
@@ -73,21 +96,28 @@ class Engine {
   State& state_;
   Rule rule_;
   std::optional<double> tc_;
+  double skin_;
   CellGrid cells_;
+  Neighbourhoods near_;
   EventQueue queue_;
+  std::vector<Flight> flight_;
   double now_ = 0;
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
 };
 
-// Cells cover the box; along a walled z they reach half a diameter beyond
-// each wall plane, so the wall hemispheres (centres in the planes) are inside.
-CellGrid make_cells(const Geometry& g, double diameter, int particles);
+// Cells cover the box and are at least `width` wide; along a walled z they
+// reach half a diameter beyond each wall plane, so the wall hemispheres
+// (centres in the planes) are inside.
+CellGrid make_cells(const Geometry& g, double diameter, double width, int particles);
 
 template <class Rule>
-Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc)
-    : geometry_(geometry), state_(state), rule_(rule), tc_(tc), sigma_(state.diameter) {
-  cells_ = make_cells(geometry_, state_.diameter, state_.size());
+Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc, double skin)
+    : geometry_(geometry), state_(state), rule_(rule), tc_(tc), skin_(skin * state.diameter), sigma_(state.diameter) {
+  // Two neighbourhoods that overlap are at most one diameter and a skin apart.
+  cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
+  near_.reset(state_.size());
   queue_.reset(state_.size());
+  flight_.resize(static_cast<std::size_t>(state_.size()));
 }
 
 template <class Rule>
@@ -103,10 +133,55 @@ void Engine<Rule>::start(double T) {
   sigma_time_ = T;
   for (int i = 0; i < state_.size(); ++i) {
     sync(i);
-    if (cells_.cell_of(i) >= 0) cells_.remove(i);
+    geometry_.wrap(state_.r.col(i), state_.image.col(i));
+    near_.centre.col(i) = state_.r.col(i);
+    near_.reach[i] = 0.5 * (contact_distance() + skin_);
   }
-  for (int i = 0; i < state_.size(); ++i) cells_.insert(i, cells_.locate(state_.r.col(i)));
+  restore(now_, near_.centre, near_.reach, {});
   for (int i = 0; i < state_.size(); ++i) predict(i);
+}
+
+template <class Rule>
+void Engine<Rule>::restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach,
+                           std::vector<Event> events) {
+  now_ = now;
+  for (int i = 0; i < state_.size(); ++i) mirror(i);
+  if (&centre != &near_.centre) near_.centre = centre;
+  if (&reach != &near_.reach) near_.reach = reach;
+  cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
+  near_.clear_lists();
+  for (int i = 0; i < state_.size(); ++i) cells_.insert(i, cells_.locate(near_.centre.col(i)));
+  for (int i = 0; i < state_.size(); ++i) link_near(i, false);
+  if (!events.empty()) queue_.rebuild(std::move(events));
+}
+
+// Links i with every particle whose neighbourhood overlaps its own; with
+// `all` false only with those of higher index (building every list at once).
+template <class Rule>
+void Engine<Rule>::link_near(int i, bool all) {
+  const Vec3 ci = near_.centre.col(i);
+  const double ri = near_.reach[i];
+  const bool wall_i = state_.is_wall(i);
+  cells_.for_neighbours(cells_.cell_of(i), [&](int j, const Vec3& shift) {
+    if (j == i || (!all && j < i) || (wall_i && state_.is_wall(j))) return;
+    const double reach = ri + near_.reach[j];
+    const Vec3 d = ci - near_.centre.col(j) - shift;
+    // A hair wider than the neighbourhoods, against round-off in the exit times.
+    if (d.squaredNorm() < reach * reach * (1 + 1e-9)) near_.link(i, j);
+  });
+}
+
+template <class Rule>
+void Engine<Rule>::renew(int i) {
+  sync(i);
+  geometry_.wrap(state_.r.col(i), state_.image.col(i));
+  mirror(i);
+  near_.unlink(i);
+  near_.centre.col(i) = state_.r.col(i);
+  near_.reach[i] = 0.5 * (contact_distance() + skin_);
+  cells_.move(i, cells_.locate(near_.centre.col(i)));
+  link_near(i, true);
+  predict(i);
 }
 
 template <class Rule>
@@ -116,6 +191,7 @@ void Engine<Rule>::rescale(double factor) {
     state_.v.col(i) *= factor;
     if constexpr (Rule::has_spin) state_.w.col(i) *= factor;
     ++state_.counter[i];
+    mirror(i);
   }
   for (int i = 0; i < state_.size(); ++i) predict(i);
 }
@@ -124,17 +200,11 @@ void Engine<Rule>::rescale(double factor) {
 template <class Rule>
 void Engine<Rule>::predict(int i) {
   const Vec3 ri = state_.r.col(i), vi = state_.v.col(i);
-  const bool wall_i = state_.is_wall(i);
-  Event best;
-  const int c = cells_.cell_of(i);
-  const auto k = cells_.coords(c);
-  for (int d = 0; d < 3; ++d) {
-    bool up = false;
-    const double t = exit_time(ri[d], vi[d], cells_.lower(d, k[d]), cells_.upper(d, k[d]), up);
-    if (!geometry_.periodic[d] && (up ? k[d] + 1 == cells_.count(d) : k[d] == 0)) continue;
-    if (now_ + t < best.time) best = Event{now_ + t, 2 * d + (up ? 1 : 0), 0, EventKind::Cell};
-  }
-  if (geometry_.planes && !wall_i) {
+  const double sigma = contact_distance();
+  // Leaving the neighbourhood: |d + v t| + sigma(t) / 2 = reach.
+  Event best{now_ + exit_time(ri - near_.centre.col(i), vi, near_.reach[i] - 0.5 * sigma, 0.5 * growth_), 0, 0,
+             EventKind::Renew};
+  if (geometry_.planes && !state_.is_wall(i)) {
     const double vz = vi.z();
     if (vz < 0) {
       const double t = now_ + std::max(0.0, (ri.z() - geometry_.z_min) / -vz);
@@ -144,15 +214,16 @@ void Engine<Rule>::predict(int i) {
       if (t < best.time) best = Event{t, 1, 0, EventKind::Plane};
     }
   }
-  const double sigma = contact_distance();
-  cells_.for_neighbours(c, [&](int j, const Vec3& shift) {
-    if (j == i || (wall_i && state_.is_wall(j))) return;
-    const Vec3 dv = vi - state_.v.col(j);
-    const Vec3 dr = ri - state_.r.col(j) - state_.v.col(j) * (now_ - state_.t[j]) - shift;
-    if (growth_ == 0 && dr.dot(dv) >= 0) return;  // receding: half of all candidates
+  for (const int j : near_.of(i)) {
+    const Flight& f = flight_[j];
+    const Vec3 dv = vi - f.v;
+    const Vec3 dr = geometry_.minimum_image(ri - f.r - f.v * (now_ - f.t));
+    if (growth_ == 0 && dr.dot(dv) >= 0) continue;  // receding: half of all candidates
     const double t = now_ + pair_time(dr, dv, sigma, growth_);
-    if (t < best.time) best = Event{t, j, state_.counter[j], EventKind::Pair};
-  });
+    // Ties go to the lower index, so the order of a list never matters.
+    if (t < best.time || (t == best.time && best.kind == EventKind::Pair && j < best.partner))
+      best = Event{t, j, f.counter, EventKind::Pair};
+  }
   queue_.set(i, best);
 }
 
@@ -197,9 +268,9 @@ void Engine<Rule>::process(int i, const Event& e) {
       }
       return;
     }
-    case EventKind::Cell:
-      ++stats.cell_crossings;
-      cross(i, e.partner);
+    case EventKind::Renew:
+      ++stats.neighbourhood_updates;
+      renew(i);
       return;
     case EventKind::Plane:
       sync(i);
@@ -209,26 +280,6 @@ void Engine<Rule>::process(int i, const Event& e) {
     case EventKind::None:
       return;
   }
-}
-
-template <class Rule>
-void Engine<Rule>::cross(int i, int code) {
-  sync(i);
-  const int d = code / 2;
-  auto k = cells_.coords(cells_.cell_of(i));
-  if (code & 1) {
-    if (++k[d] == cells_.count(d)) {
-      k[d] = 0;
-      state_.r(d, i) -= geometry_.box[d];
-      ++state_.image(d, i);
-    }
-  } else if (--k[d] < 0) {
-    k[d] = cells_.count(d) - 1;
-    state_.r(d, i) += geometry_.box[d];
-    --state_.image(d, i);
-  }
-  cells_.move(i, cells_.index(k[0], k[1], k[2]));
-  predict(i);
 }
 
 template <class Rule>
@@ -251,6 +302,7 @@ void Engine<Rule>::collide(int a, int b) {
     if (!wall) state_.w.col(b) += dw;
   }
   note_collision(a);
+  mirror(a);
   if (wall) {
     ++log.grain_wall;
     log.wall_momentum[state_.r(2, b) > 0.5 * geometry_.box.z() ? 1 : 0] += dp;
@@ -258,6 +310,7 @@ void Engine<Rule>::collide(int a, int b) {
     ++log.grain_grain;
     log.virial += dr.dot(dp);
     note_collision(b);
+    mirror(b);
   }
 }
 
@@ -270,6 +323,7 @@ void Engine<Rule>::hit_plane(int a, int side) {
   state_.v.col(a) += dp;
   if constexpr (Rule::has_spin) state_.w.col(a) += spin_change(n, dp, state_.diameter);
   note_collision(a);
+  mirror(a);
   ++log.grain_plane;
   log.wall_momentum[side] += dp;
 }

@@ -8,11 +8,11 @@
 
 namespace granular {
 
-enum class EventKind : std::uint8_t { None, Pair, Cell, Plane };
+enum class EventKind : std::uint8_t { None, Pair, Renew, Plane };
 
 struct Event {
   double time = std::numeric_limits<double>::infinity();
-  std::int32_t partner = -1;         // Pair: the other particle; Cell: 2*dim + (up ? 1 : 0); Plane: 0 bottom, 1 top
+  std::int32_t partner = -1;         // Pair: the other particle; Plane: 0 bottom, 1 top
   std::uint32_t partner_counter = 0; // partner's counter when predicted
   EventKind kind = EventKind::None;
 };
@@ -20,7 +20,7 @@ struct Event {
 class EventQueue {
  public:
   void reset(int particles);
-  int top() const { return heap_[0]; }
+  int top() const { return heap_[0].particle; }
   const Event& event(int i) const { return events_[i]; }
   const std::vector<Event>& events() const { return events_; }
   void set(int i, const Event& e);
@@ -28,18 +28,23 @@ class EventQueue {
   void rebuild(std::vector<Event> events);
 
  private:
-  bool before(int a, int b) const {
-    const double ta = events_[a].time, tb = events_[b].time;
-    return ta < tb || (ta == tb && a < b);
+  // The heap holds the times beside the indices: comparisons stay in its own cache lines.
+  struct Slot {
+    double time;
+    std::int32_t particle;
+  };
+  static bool before(const Slot& a, const Slot& b) {
+    return a.time < b.time || (a.time == b.time && a.particle < b.particle);
   }
-  void sift_up(int pos);
-  void sift_down(int pos);
-  void place(int pos, int i) {
-    heap_[pos] = i;
-    where_[i] = pos;
+  void sift_up(int pos, Slot s);
+  void sift_down(int pos, Slot s);
+  void place(int pos, const Slot& s) {
+    heap_[pos] = s;
+    where_[s.particle] = pos;
   }
   std::vector<Event> events_;
-  std::vector<std::int32_t> heap_, where_;
+  std::vector<Slot> heap_;
+  std::vector<std::int32_t> where_;
 };
 
 }  // namespace granular

@@ -25,6 +25,11 @@ struct Geometry {
     }
     return d;
   }
+  // Brings a position back into the box along the periodic sides.
+  template <class Position, class Image>
+  void wrap(Position&& r, Image&& image) const {
+    wrap_periodic(r, image, box, periodic);
+  }
 };
 
 }  // namespace granular

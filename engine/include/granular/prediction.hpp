@@ -28,17 +28,19 @@ inline double pair_time(const Vec3& dr, const Vec3& dv, double sigma, double gro
   return t > 0 ? t : 0.0;
 }
 
-// Time until a coordinate x moving at u leaves [lo, hi]; `up` says through which end.
-inline double exit_time(double x, double u, double lo, double hi, bool& up) {
-  if (u > 0) {
-    up = true;
-    return std::max(0.0, (hi - x) / u);
-  }
-  if (u < 0) {
-    up = false;
-    return std::max(0.0, (lo - x) / u);
-  }
-  return kNever;
+// Time until a point at d (|d| <= h) moving at v reaches the sphere of
+// radius h - shrink t about the origin. Exact without shrinking; while the
+// radius shrinks (a compression), a bound that may come early, which only
+// costs an extra update.
+inline double exit_time(const Vec3& d, const Vec3& v, double h, double shrink) {
+  const double C = d.squaredNorm() - h * h;
+  if (C >= 0) return 0.0;
+  if (shrink > 0) return (h - std::sqrt(d.squaredNorm())) / (v.norm() + shrink);
+  const double A = v.squaredNorm();
+  if (A == 0) return kNever;
+  const double B = d.dot(v);
+  const double root = std::sqrt(B * B - A * C);
+  return B > 0 ? -C / (B + root) : (root - B) / A;
 }
 
 }  // namespace granular

@@ -51,7 +51,7 @@ class Recorder {
   struct Frames {
     std::vector<double> time, r, v, w;
     std::vector<std::int32_t> image;
-    void append(double time_value, double T, const State& s);
+    void append(double time_value, double T, const State& s, const Scene& scene);
   };
   Frames snapshots_;
   std::vector<double> traj_time_;

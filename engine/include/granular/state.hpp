@@ -5,6 +5,7 @@
 // are wall hemispheres of infinite mass, fixed velocity and no spin.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +13,24 @@ namespace granular {
 
 using Vec3 = Eigen::Vector3d;
 using Image3 = Eigen::Matrix<std::int32_t, 3, Eigen::Dynamic>;
+
+// Brings a position back into [0, box) along the periodic sides, counting
+// the box lengths it crossed in `image`. (Between neighbourhood updates a
+// particle may be a little outside the box.)
+template <class Position, class Image>
+void wrap_periodic(Position&& r, Image&& image, const Eigen::Vector3d& box, const std::array<bool, 3>& periodic) {
+  for (int k = 0; k < 3; ++k) {
+    if (!periodic[k]) continue;
+    while (r[k] >= box[k]) {
+      r[k] -= box[k];
+      ++image[k];
+    }
+    while (r[k] < 0) {
+      r[k] += box[k];
+      --image[k];
+    }
+  }
+}
 
 struct State {
   int grains = 0;
