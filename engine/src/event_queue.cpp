@@ -1,5 +1,7 @@
 #include "granular/event_queue.hpp"
 
+#include <algorithm>
+
 namespace granular {
 
 void EventQueue::reset(int particles) {
@@ -23,13 +25,15 @@ void EventQueue::rebuild(std::vector<Event> events) {
   heap_.resize(static_cast<std::size_t>(n));
   where_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) place(i, Slot{events_[i].time, i});
-  for (int pos = n / 2 - 1; pos >= 0; --pos) sift_down(pos, heap_[pos]);
+  for (int pos = (n - 2) / 4; pos >= 0; --pos) sift_down(pos, heap_[pos]);
 }
 
-// Both sifts carry the moving slot and write it once where it lands.
+// A 4-ary heap: half the depth of a binary one, and the four children of a
+// slot share a cache line. Both sifts carry the moving slot and write it
+// once where it lands.
 void EventQueue::sift_up(int pos, Slot s) {
   while (pos > 0) {
-    const int parent = (pos - 1) / 2;
+    const int parent = (pos - 1) / 4;
     if (!before(s, heap_[parent])) break;
     place(pos, heap_[parent]);
     pos = parent;
@@ -40,9 +44,11 @@ void EventQueue::sift_up(int pos, Slot s) {
 void EventQueue::sift_down(int pos, Slot s) {
   const int n = static_cast<int>(heap_.size());
   while (true) {
-    int child = 2 * pos + 1;
-    if (child >= n) break;
-    if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+    const int first = 4 * pos + 1;
+    if (first >= n) break;
+    int child = first;
+    for (int c = first + 1; c < std::min(first + 4, n); ++c)
+      if (before(heap_[c], heap_[child])) child = c;
     if (!before(heap_[child], s)) break;
     place(pos, heap_[child]);
     pos = child;

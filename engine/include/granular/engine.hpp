@@ -214,12 +214,23 @@ void Engine<Rule>::predict(int i) {
       if (t < best.time) best = Event{t, 1, 0, EventKind::Plane};
     }
   }
+  const double sigma2 = sigma * sigma;
   for (const int j : near_.of(i)) {
     const Flight& f = flight_[j];
     const Vec3 dv = vi - f.v;
     const Vec3 dr = geometry_.minimum_image(ri - f.r - f.v * (now_ - f.t));
-    if (growth_ == 0 && dr.dot(dv) >= 0) continue;  // receding: half of all candidates
-    const double t = now_ + pair_time(dr, dv, sigma, growth_);
+    double t;
+    if (growth_ == 0) {  // pair_time without growth, with two early exits
+      const double b = dr.dot(dv);
+      if (b >= 0) continue;  // receding: half of all candidates
+      const double C = dr.squaredNorm() - sigma2;
+      if (C > -2 * b * (best.time - now_)) continue;  // t >= C / -2b: cannot beat the best, no root needed
+      const double disc = b * b - dv.squaredNorm() * C;
+      if (disc <= 0) continue;
+      t = now_ + std::max(0.0, C / (-b + std::sqrt(disc)));
+    } else {
+      t = now_ + pair_time(dr, dv, sigma, growth_);
+    }
     // Ties go to the lower index, so the order of a list never matters.
     if (t < best.time || (t == best.time && best.kind == EventKind::Pair && j < best.partner))
       best = Event{t, j, f.counter, EventKind::Pair};

@@ -1,5 +1,5 @@
 #pragma once
-// One pending event per particle in an indexed binary heap: O(log N) update,
+// One pending event per particle in an indexed 4-ary heap: O(log N) update,
 // O(1) look at the earliest. Ties are broken by particle index so that the
 // order of events never depends on the heap's layout (bit-identical resume).
 #include <cstdint>
