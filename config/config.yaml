@@ -39,3 +39,54 @@ xdmf: true
 # Threads a stage may use (the programs are single-threaded; this is what the
 # scheduler reserves per job).
 threads: 1
+
+# Speed against accuracy (issue 6): `snakemake --cores 2 tradeoff`. Per
+# profile and run (B, E), derived scenes of the profile's scene turn one knob
+# at a time from `base`, with `size` x `t_star` a grid; each point runs with
+# every seed of `seeds` and is compared with `reference`, the largest and
+# longest run (its own seeds). size is Lx = Ly (grains round(4296 Lx Ly), 20 Lx
+# hemispheres per side, phi and Lz kept); t_star the run length, transient the
+# discarded start, sample the stress interval (all t*); tc the TC time (s).
+# report: the profile's report.html carries the tradeoff section (and so
+# the default target builds the sweep). See docs/WORKFLOW.md.
+tradeoff:
+  ci:
+    report: true
+    runs:
+      B:
+        seeds: [1, 2]
+        size: [0.25, 0.3]
+        t_star: [1, 2]
+        base: {size: 0.25, t_star: 2, transient: 0.5}
+        transient: [0.25, 1]
+        sample: [0.02]
+        tc: [1.0e-5]
+        reference: {size: 0.35, t_star: 2, seeds: [1]}
+      E:
+        seeds: [1, 2]
+        size: [0.25]
+        t_star: [0.03, 0.06]
+        base: {size: 0.25, t_star: 0.06, transient: 0.015, sample: 0.0005}
+        transient: [0.03]
+        sample: [0.001]
+        reference: {size: 0.3, t_star: 0.06, seeds: [1]}
+  paper:
+    report: true
+    runs:
+      B:
+        seeds: [1, 2, 3]
+        size: [0.25, 0.5, 1.0]
+        t_star: [10, 25, 50]
+        base: {size: 1.0, t_star: 25, transient: 5}
+        transient: [2, 10]
+        sample: [0.01, 0.02]
+        tc: [1.0e-5, 1.0e-4]
+        reference: {size: 2.0, t_star: 50, seeds: [1]}
+      E:
+        seeds: [1, 2]
+        size: [0.5, 1.0]
+        t_star: [0.1, 0.25]
+        base: {size: 1.0, t_star: 0.25, transient: 0.05, sample: 0.001}
+        transient: [0.1]
+        sample: [0.002]
+        reference: {size: 2.0, t_star: 0.25, seeds: [1]}

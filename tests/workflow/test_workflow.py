@@ -56,7 +56,9 @@ def test_report_has_every_claim_and_embeds_figures(ci_run):
     rows = re.findall(r'<tr class="(\w+)" data-claim=', html)
     assert len(rows) == len(claims)
     # self-contained: every figure inline, nothing fetched
-    assert html.count('src="data:image/png;base64,') == len(FIGURES)
+    # the paper's figures, and the tradeoff section's (issue 6), one per swept run
+    tradeoff = yaml.safe_load(open(os.path.join(ROOT, "config", "config.yaml")))["tradeoff"]["ci"]["runs"]
+    assert html.count('src="data:image/png;base64,') == len(FIGURES) + len(tradeoff)
     assert not re.search(r'src="(?!data:)', html)
     for section in ("Cost of each run", "Scene parameters", "Provenance", "W_l-hat"):
         assert section in html

@@ -73,6 +73,29 @@ wildcard_constraints:
     stage="init|run",
 
 
+# shear, resumed from its checkpoint when one is there (a killed shear leaves
+# <run.h5>.checkpoint); a checkpoint of another scene (edited meanwhile) is
+# refused by shear with exit 2: start again. Shared by every shear rule.
+def shear_shell(scene, out):
+    return """
+        ckpt=@OUT@.checkpoint
+        : > {log}
+        if [ -e "$ckpt" ]; then
+            echo "workflow: resuming from $ckpt" >> {log}
+            rc=0
+            {params.prog} --config @SCENE@ --in {input.init} --out @OUT@ --resume >> {log} 2>&1 || rc=$?
+            if [ $rc -eq 0 ]; then exit 0; fi
+            if [ $rc -ne 2 ]; then exit $rc; fi
+            echo "workflow: the checkpoint was refused (exit 2); starting again" >> {log}
+            rm -f "$ckpt"
+        fi
+        {params.prog} --config @SCENE@ --in {input.init} --out @OUT@ >> {log} 2>&1
+        """.replace("@SCENE@", scene).replace("@OUT@", out)
+
+
+SHEAR_SHELL = shear_shell("{input.scene}", "{output}")
+
+
 def prog(name):
     return f"{BIN}/{name}"
 

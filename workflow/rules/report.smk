@@ -10,6 +10,8 @@ rule report:
         script=f"{SCRIPTS}/report.py",
         reader=f"{SCRIPTS}/h5run.py",
         claims=f"{ROOT}/workflow/claims.yaml",
+        tradeoff=lambda wc: tradeoff_in_report(wc.profile),
+        tradeoff_script=f"{SCRIPTS}/tradeoff_report.py",
     output:
         f"{RES}/{{profile}}/report.html",
     log:
@@ -18,6 +20,8 @@ rule report:
         runs=" ".join(RUNS),
         root=f"{RES}/{{profile}}",
         scenes=lambda wc: scene_dir(wc.profile),
+        tradeoff=lambda wc: (f"--tradeoff {RES}/{wc.profile}/tradeoff.h5 {CI_SCENES_FLAG}"
+                             if tradeoff_in_report(wc.profile) else ""),
     shell:
         "MPLBACKEND=Agg {PY} {input.script} --profile {wildcards.profile} --root {params.root} "
-        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} --out {output} > {log} 2>&1"
+        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} {params.tradeoff} --out {output} > {log} 2>&1"

@@ -48,17 +48,4 @@ rule shear:
         runtime=lambda wc: 7 * 24 * 60 if _paper(wc) else 30,
         mem_mb=lambda wc: 8000 if _paper(wc) else 2000,
     shell:
-        """
-        ckpt={output}.checkpoint
-        : > {log}
-        if [ -e "$ckpt" ]; then
-            echo "workflow: resuming from $ckpt" >> {log}
-            rc=0
-            {params.prog} --config {input.scene} --in {input.init} --out {output} --resume >> {log} 2>&1 || rc=$?
-            if [ $rc -eq 0 ]; then exit 0; fi
-            if [ $rc -ne 2 ]; then exit $rc; fi
-            echo "workflow: the checkpoint was refused (exit 2); starting again" >> {log}
-            rm -f "$ckpt"
-        fi
-        {params.prog} --config {input.scene} --in {input.init} --out {output} >> {log} 2>&1
-        """
+        SHEAR_SHELL

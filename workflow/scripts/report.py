@@ -25,6 +25,7 @@ import yaml
 
 sys.path.insert(0, os.path.dirname(__file__))
 import h5run  # noqa: E402
+import tradeoff_report  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIG_ORDER = ["fig01", "fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08a", "fig08b",
@@ -398,6 +399,8 @@ def main():
     ap.add_argument("--runs", nargs="+", required=True)
     ap.add_argument("--claims", required=True)
     ap.add_argument("--scenes", default=None, help="folder of the profile's scene files (for their sha256)")
+    ap.add_argument("--tradeoff", default=None, help="tradeoff.h5: add the speed-against-accuracy section")
+    ap.add_argument("--ci-scenes", default=os.path.join(HERE, "..", "..", "config", "scenes", "ci"))
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     d = Data(a.root)
@@ -436,6 +439,7 @@ errors for slopes. Verdict rules are in <code>workflow/claims.yaml</code>.</p>
 {figures_html(a.root)}
 <h2>Cost of each run</h2>
 {costs_html(d, a.runs)}
+{tradeoff_report.section(a.tradeoff, os.path.join(a.root, "figures"), a.profile, a.ci_scenes) if a.tradeoff else ""}
 <h2>Scene parameters</h2>
 {scenes_html(d, a.runs, a.scenes)}
 <h2>Provenance</h2>
