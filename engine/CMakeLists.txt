@@ -21,6 +21,9 @@ endforeach()
 
 add_executable(engine-bench bench/engine_bench.cpp)
 target_link_libraries(engine-bench PRIVATE granular)
+# What each collision law and observer costs (issue 6).
+add_executable(model-bench bench/model_bench.cpp)
+target_link_libraries(model-bench PRIVATE granular)
 
 # GCC 12 reports false -Wrestrict/-Warray-bounds inside the nlohmann and
 # valijson headers (GCC bug 105329); our own code there stays warning-checked
