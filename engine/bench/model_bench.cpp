@@ -1,7 +1,7 @@
 // model-bench: what each piece of the model costs a scene (issue 6, "model
 // only what a scene requires").
 //
-//   model-bench [--part rules|observers|all] [--n N] [--phi PHI] [--collisions C] [--repeats R]
+//   model-bench [--part rules|observers|all] [--n N] [--phi PHI] [--collisions C] [--repeats R] [--only LAW]
 //
 // rules: the event loop's cost per collision and the memory per grain of the
 //   collision laws at the same phi, from one packing: smooth, smooth with
@@ -93,7 +93,7 @@ struct Variant {
   bool rough, velocity, tc;
 };
 
-void bench_rules(int n, double phi, std::uint64_t collisions, int repeats) {
+void bench_rules(int n, double phi, std::uint64_t collisions, int repeats, const std::string& only) {
   const Scene smooth = scene_from_json(gas_json(n, phi), "<bench>");
   nlohmann::json rj = gas_json(n, phi);
   rj["collision"] = {{"restitution", 1.0}, {"friction", 1e6}, {"beta0", 1.0}};
@@ -120,6 +120,7 @@ void bench_rules(int n, double phi, std::uint64_t collisions, int repeats) {
   for (int k = 0; k < repeats; ++k)
     for (int i = 0; i < kVariants; ++i) {
       const Variant& v = variants[i];
+      if (!only.empty() && only != v.name) continue;  // one law alone, e.g. under perf
       const std::optional<double> t = v.tc ? std::optional<double>(tc) : std::nullopt;
       LoopResult r;
       if (v.rough && v.velocity)
@@ -133,8 +134,9 @@ void bench_rules(int n, double phi, std::uint64_t collisions, int repeats) {
       ns[i].push_back(r.ns_per_collision);
       bytes[i] = r.bytes;
     }
-  const double smooth_ns = spread(ns[0]).median;
+  const double smooth_ns = ns[0].empty() ? NAN : spread(ns[0]).median;
   for (int i = 0; i < kVariants; ++i) {
+    if (ns[i].empty()) continue;
     const Spread s = spread(ns[i]);
     std::printf("%-16s %12.1f %12.1f %12.1f %11.3fx %10.0f\n", variants[i].name, s.median, s.min, s.max,
                 s.median / smooth_ns, double(bytes[i]) / n);
@@ -261,17 +263,18 @@ int main(int argc, char** argv) {
   CLI::App app("What each piece of the model costs: collision laws and observers (median of repeats).", "model-bench");
   int n = 4000, repeats = 5;
   double phi = 0.5;
-  std::string part = "all";
+  std::string part = "all", only;
   std::uint64_t collisions = 2000000;
   app.add_option("--part", part, "rules, observers or all")->check(CLI::IsMember({"rules", "observers", "all"}));
   app.add_option("--n", n, "grains")->check(CLI::Range(2, 10000000));
   app.add_option("--phi", phi, "solid fraction")->check(CLI::Range(0.01, 0.6));
   app.add_option("--collisions", collisions, "collisions timed per run")->check(CLI::Range(1000ull, 1ull << 40));
   app.add_option("--repeats", repeats, "runs per point")->check(CLI::Range(1, 100));
+  app.add_option("--only", only, "rules: time this law alone (smooth, 'Walton, e(Vn)', ...)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (part != "observers") {
-      bench_rules(n, phi, collisions, repeats);
+      bench_rules(n, phi, collisions, repeats, only);
       bench_laws(repeats);
     }
     if (part != "rules") bench_observers(n, phi, collisions, repeats);

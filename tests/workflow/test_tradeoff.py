@@ -83,7 +83,7 @@ def test_points_sharing_a_run_share_its_bits(ci_run):
         assert a["/statistics/collisions"].attrs["total"] != b["/statistics/collisions"].attrs["total"]
     with h5py.File(ci_run.profile_dir / "tradeoff.h5", "r") as f:
         pts = _points(f, "B")
-        same = (pts["size"] == 0.25) & (pts["t_star"] == 2) & (pts["sample"] == 0.005)
+        same = (pts["size"] == 0.25) & (pts["t_star"] == 2) & (pts["sample"] == 0.005) & (pts["tc"] == 1e-6)
         assert np.unique(pts["collisions"][same]).size == 1
 
 
