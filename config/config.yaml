@@ -71,17 +71,20 @@ tradeoff:
         sample: [0.001]
         reference: {size: 0.3, t_star: 0.06, seeds: [1]}
   paper:
+    # About 2 CPU-hours (docs/WORKFLOW.md): run B's first t* is most of each
+    # run's cost (the packing relaxes under shear: about 1e8 collisions at
+    # 4296 grains), run E costs about 1e5 collisions per grain per s.
     report: true
     runs:
       B:
-        seeds: [1, 2, 3]
+        seeds: [1, 2]
         size: [0.25, 0.5, 1.0]
-        t_star: [10, 25, 50]
+        t_star: [10, 25]
         base: {size: 1.0, t_star: 25, transient: 5}
         transient: [2, 10]
-        sample: [0.01, 0.02]
-        tc: [1.0e-5, 1.0e-4]
-        reference: {size: 2.0, t_star: 50, seeds: [1]}
+        sample: [0.02]
+        tc: [1.0e-5]
+        reference: {size: 2.0, t_star: 25, seeds: [1]}
       E:
         seeds: [1, 2]
         size: [0.5, 1.0]

@@ -60,11 +60,11 @@ World with_spin(const World& packed, const Scene& rough) {
   return w;
 }
 
-std::size_t bytes_of(const State& s, const CellGrid& cells, const EventQueue& queue) {
+// The state's arrays plus the engine's own (cells, lists, queue, flight copies).
+template <class Rule>
+std::size_t bytes_of(const State& s, const Engine<Rule>& engine) {
   return sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
-         sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() +
-         sizeof(std::int32_t) * (cells.head_.size() + 3 * cells.next_.size()) +
-         (sizeof(Event) + 2 * sizeof(std::int32_t)) * queue.events().size();
+         sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() + engine.bytes();
 }
 
 struct LoopResult {
@@ -84,7 +84,7 @@ LoopResult loop_once(const World& start, Rule rule, std::optional<double> tc, st
   engine.run(kNever, c0 + collisions, ~0ull);
   const double cpu = cpu_now() - cpu0;
   const double done = double(engine.log.collisions() - c0);
-  return {1e9 * cpu / done, bytes_of(w.state, engine.cells(), engine.queue()),
+  return {1e9 * cpu / done, bytes_of(w.state, engine),
           (engine.now() - t0) * w.state.grains / (2 * done)};
 }
 
