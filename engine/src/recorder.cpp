@@ -163,7 +163,7 @@ void Recorder::write(const h5::File& f, const State& s, const CollisionLog& log,
   h5::write_attr(f, "/statistics/collisions", "grain_wall", static_cast<std::int64_t>(log.grain_wall));
   h5::write_attr(f, "/statistics/collisions", "grain_plane", static_cast<std::int64_t>(log.grain_plane));
   h5::write_attr(f, "/statistics/collisions", "end_time_seconds", T);
-  if (log.record_free_times) {
+  if (scene_.free_times()) {
     const auto& c = log.free_times.counts;
     h5::write(f, "/statistics/free_time/edges", FreeTimeHistogram::edges());
     h5::write(f, "/statistics/free_time/counts", std::vector<std::uint64_t>(c.begin() + 1, c.end() - 1));

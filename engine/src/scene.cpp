@@ -223,7 +223,9 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   if (!r["trajectory"].is_null()) s.trajectory_interval = s.seconds(r["trajectory"], "/run/trajectory");
   s.checkpoint_seconds = r["checkpoint_seconds"];
   s.profile_bins = r["profile_bins"];
-  s.free_times = r["free_times"];
+  const json& free = r["free_times"];
+  if (free.is_boolean()) s.free_times_from = free.get<bool>() ? 0.0 : std::numeric_limits<double>::infinity();
+  else s.free_times_from = s.seconds(free, "/run/free_times");
   return s;
 }
 

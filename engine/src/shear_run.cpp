@@ -54,7 +54,7 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   input.close();
   State& state = world.state;
   Engine<Rule> engine(world.geometry, state, rule, scene.collision.tc);
-  engine.log.record_free_times = scene.free_times;
+  engine.log.free_times_from = scene.free_times_from;
   Recorder recorder(scene);
   const std::string checkpoint = checkpoint_path(args.out);
   const std::string scene_json = scene.json.dump();

@@ -1,6 +1,7 @@
 // The programs as users run them: bad scenes refused with exit 2 and no
 // output, same seed same bits, a run stopped by SIGINT and resumed equal to an
 // uninterrupted one, and a sheared Couette cell in momentum balance.
+#include <unistd.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -20,7 +21,8 @@ namespace {
 const std::string kBin = GRANULAR_BIN_DIR;
 
 fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("granular-stages-" + name);
+  // The pid keeps concurrent test runs (two checkouts, ctest -j) apart.
+  fs::path p = fs::temp_directory_path() / ("granular-stages-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

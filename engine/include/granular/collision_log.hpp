@@ -41,7 +41,7 @@ struct CollisionLog {
   std::uint64_t grain_grain = 0, grain_wall = 0, grain_plane = 0;
   double virial = 0;  // sum over grain-grain collisions of r_ij . dp_i (unit mass)
   std::array<Vec3, 2> wall_momentum{Vec3::Zero(), Vec3::Zero()};  // given to grains by bottom, top
-  bool record_free_times = false;
+  double free_times_from = INFINITY;  // free times end at collisions from then on
   FreeTimeHistogram free_times;
 
   std::uint64_t collisions() const { return grain_grain + grain_wall + grain_plane; }

@@ -85,7 +85,7 @@ class Engine {
   void collide(int a, int b);
   void hit_plane(int a, int side);
   void note_collision(int a) {
-    if (log.record_free_times && state_.last_collision[a] > -kNever)
+    if (now_ >= log.free_times_from && state_.last_collision[a] > -kNever)
       log.free_times.add(now_ - state_.last_collision[a]);
     state_.last_collision[a] = now_;
     ++state_.counter[a];

@@ -55,7 +55,8 @@ struct Scene {
   std::optional<double> trajectory_interval;
   double checkpoint_seconds = 300;
   int profile_bins = 20;
-  bool free_times = true;  // record the per-grain free-time distribution
+  double free_times_from = 0;  // seconds; record per-grain free times from then on (infinity: never)
+  bool free_times() const { return free_times_from < std::numeric_limits<double>::infinity(); }
 
   bool couette() const { return kind == GeometryKind::Couette; }
   // The shear rate 2U/Lz, or 0 (periodic or still walls).
