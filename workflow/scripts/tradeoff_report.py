@@ -130,9 +130,10 @@ def finite_size_html(run, fs):
             f"{int(fs['large_seeds'])} seed, same t*, transient and sampling): mean P* {fmt(fs['small_mean_P'])} "
             f"&plusmn; {fmt(fs['small_mean_P_error'])} against {fmt(fs['large_mean_P'])} &plusmn; "
             f"{fmt(fs['large_mean_P_error'])} (the larger by {100 * dm / fs['small_mean_P']:+.2g} %, {nsig:.1f} sigma). "
-            f"The standard deviation of P* is {fs['std_ratio']:.3g} times larger at N = {ns} "
+            f"The standard deviation of P* at N = {ns} is {fs['std_ratio']:.3g} times that at N = {nl} "
             f"(independent wall patches would give {fs['std_ratio_independent_patches']:.3g}, the ratio of the "
-            f"sides): a PDF of P* is not intensive, so compare shapes. Skewness {fmt(fs['small_skewness'])} "
+            f"sides): the width of a PDF of P* depends on the wall's area, so compare shapes. "
+            f"Skewness {fmt(fs['small_skewness'])} "
             f"against {fmt(fs['large_skewness'])}; {esc(shape_txt)}.{crys}</p>")
 
 
