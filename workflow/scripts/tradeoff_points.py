@@ -203,7 +203,8 @@ def derived_scene(base_scene, sim, transient):
     # the sweep does not read one, and an observer that is off costs nothing.
     r["snapshots"] = {"t_star": [transient + (T - transient) * k / 3 for k in (1, 2)] + [T]}
     r.pop("trajectory", None)
-    r["free_times"] = True
+    # Free times after the transient only, like every other measurement of the point.
+    r["free_times"] = {"t_star": transient} if transient > 0 else True
     a = s.setdefault("analysis", {})
     a.pop("gr", None)
     sp = a.setdefault("spectra", {})
