@@ -244,7 +244,7 @@ StopReason Engine<Rule>::run(double until, std::uint64_t max_collisions, std::ui
     if (log.collisions() >= max_collisions) return StopReason::Collisions;
     const int i = queue_.top();
     const Event e = queue_.event(i);
-    if (!(e.time <= until)) {
+    if (!(e.time <= until) || e.time == kNever) {  // nothing left, or not before `until`
       if (until < kNever) now_ = until;
       return StopReason::Time;
     }
