@@ -197,7 +197,8 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
     // Hemispheres of both walls take their volume out of the gap.
     free_volume -= 2.0 * s.walls->nx * s.walls->ny * M_PI * std::pow(sigma, 3) / 12;
   }
-  double packing = s.count * M_PI * std::pow(sigma, 3) / 6 / free_volume;
+  // phi V / V_free, not N pi sigma^3 / 6 / V_free: no round-off of sigma decides a refusal at the limit.
+  double packing = s.couette() ? s.solid_fraction * volume / free_volume : s.solid_fraction;
   if (packing >= kRandomClosePacking)
     refuse(origin, "/grains/solid_fraction",
            "the grains would fill " + num(packing) + " of the free volume, at or above random close packing (" +

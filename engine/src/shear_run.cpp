@@ -1,6 +1,7 @@
 #include "granular/shear_run.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
@@ -47,6 +48,33 @@ class StallDetector {
   double mark_time_ = 0, lowest_rate_ = 0;
 };
 
+// The opposite of a stall, for runs that end only by collisions: no event
+// left at all (grains at rest, or alone), or so many events since the last
+// collision (cell crossings, a lone grain drifting along a wall) that the
+// grains evidently no longer meet. A gas makes a collision every few events
+// per grain; the threshold is a thousand times that.
+class IdleDetector {
+ public:
+  IdleDetector(const Scene& scene, int particles)
+      : active_(!std::isfinite(scene.end_time)), limit_(std::max<std::uint64_t>(10000000, 1000ull * particles)) {}
+  template <class Engine>
+  std::string check(const Engine& engine) {
+    if (!active_) return {};
+    if (engine.queue().event(engine.queue().top()).time == kNever) return "no event can happen any more";
+    if (engine.log.collisions() != collisions_) {
+      collisions_ = engine.log.collisions();
+      events_ = engine.stats.events;
+      return {};
+    }
+    if (engine.stats.events - events_ < limit_) return {};
+    return "no collision in " + std::to_string(engine.stats.events - events_) + " events: the grains no longer meet";
+  }
+
+ private:
+  bool active_;
+  std::uint64_t limit_, collisions_ = 0, events_ = 0;
+};
+
 template <class Rule>
 int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   h5::File input = open_input(args.in, "initialise");
@@ -75,18 +103,25 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   Progress progress("shear " + scene.name, scene.end_time / per_unit, scene.end_collisions,
                     scene.has_t_star() ? "t*" : "t/s");
   StallDetector stall(state.grains);
+  IdleDetector idle(scene, state.size());
   auto last_checkpoint = std::chrono::steady_clock::now();
   const std::uint64_t chunk = 1 << 16;
 
   while (true) {
     const double next = recorder.next_time();
     const double until = std::min(next, scene.end_time);
-    const StopReason reason = engine.run(until, scene.end_collisions, chunk);
+    // Chunks end at multiples of `chunk` events, so a resumed run checks where an uninterrupted one does.
+    const StopReason reason = engine.run(until, scene.end_collisions, chunk - engine.stats.events % chunk);
+    if (reason == StopReason::Collisions) break;
+    // A run that ends only by collisions would wait for ever where none can come.
+    if (const std::string why = idle.check(engine); !why.empty()) {
+      std::cerr << "shear " << scene.name << ": " << why << "; ending at t = " << engine.now() << " s after "
+                << engine.log.collisions() << " collisions, short of /run/end/collisions\n";
+      break;
+    }
     if (reason == StopReason::Time) {
       if (until >= next) recorder.observe(until, state, engine.log);
       if (until >= scene.end_time) break;
-    } else if (reason == StopReason::Collisions) {
-      break;
     }
     if (const std::string why = stall.check(engine.log.collisions(), engine.now()); !why.empty()) {
       std::error_code ec;

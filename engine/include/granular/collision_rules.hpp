@@ -24,10 +24,15 @@ struct ConstantRestitution {
   double operator()(double /*vn*/) const { return e; }
 };
 
-// e(Vn) = 1 - (1 - e)(Vn / V0)^(1/5), kept in [0, 1].
+// e(Vn) = 1 - (1 - e)(Vn / V0)^(1/5), kept in [0, 1]. Written so that an
+// overflowing Vn / V0 (V0 near the smallest double) gives 0, not 0 x inf = NaN.
 struct VelocityRestitution {
   double e = 1, V0 = 1;
-  double operator()(double vn) const { return std::clamp(1 - (1 - e) * std::pow(vn / V0, 0.2), 0.0, 1.0); }
+  double operator()(double vn) const {
+    if (e >= 1) return 1.0;
+    const double loss = (1 - e) * std::pow(vn / V0, 0.2);
+    return loss < 1 ? 1 - loss : 0.0;
+  }
 };
 
 template <class Restitution>
