@@ -26,6 +26,8 @@ foreach(src ${PHYSICS_TESTS})
 endforeach()
 
 add_subdirectory(extremes)
+add_subdirectory(faults)
+add_subdirectory(fuzz)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt)
   add_subdirectory(analysis)

@@ -53,13 +53,13 @@ int main(int argc, char** argv) {
       "shear"};
   return run_stage(argc, argv, spec, [](const StageArgs& args, const Scene& scene) {
     if (!scene.has_t_star())
-      throw InputError(scene.file + ": /geometry/kind: spectra needs a Couette scene with moving walls (P* of a wall)");
+      throw InputError(scene.file + ": /geometry/kind: spectra needs the P* of a wall; expected a Couette scene with moving walls");
     const h5::File in = open_input(args.in, "shear");
     check_run_matches(in, scene);
     const auto& cfg = analysis_section(scene, "spectra");
     const std::string wall = cfg["wall"];
     const auto [lo, hi] = star_window(cfg["window"]);
-    const Series p = read_wall_stress(in, wall, lo, hi, 16, "/analysis/spectra/window");
+    const Series p = read_wall_stress(in, wall, lo, hi, 16, scene.file + ": /analysis/spectra/window");
     const double fs = 1.0 / (p.dt * scene.seconds_per_t_star());  // Hz
 
     const Moments m = moments(p.value);
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
 
     // STFT over its own window; the segment is given in t*.
     const auto [slo, shi] = star_window(cfg["stft_window"]);
-    const Series q = read_wall_stress(in, wall, slo, shi, 16, "/analysis/spectra/stft_window");
+    const Series q = read_wall_stress(in, wall, slo, shi, 16, scene.file + ": /analysis/spectra/stft_window");
     const int segment = static_cast<int>(std::lround(cfg["stft_segment"].get<double>() / q.dt));
     if (segment < 8 || segment > static_cast<int>(q.value.size()))
       throw InputError(scene.file + ": /analysis/spectra/stft_segment: " + std::to_string(segment) +

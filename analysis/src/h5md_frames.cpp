@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace granular::analysis {
@@ -11,18 +12,20 @@ namespace granular::analysis {
 H5mdFrames::H5mdFrames(const h5::File& file, std::string element, const std::string& value, const std::string& time)
     : file_(file), element_(std::move(element)), value_(value) {
   if (!file.exists(value) || !file.exists(time))
-    throw InputError(file.path() + ": " + element_ + ": missing " + (file.exists(value) ? time : value) +
-                     " (expected frames x N x 3 positions and their times)");
+    throw InputError(file.path() + ": " + (file.exists(value) ? time : value) + ": missing; expected " + element_ +
+                     " frames x N x 3 positions and their times");
   const h5::Dims dims = h5::shape(file, value);
   if (dims.size() != 3 || dims[2] != 3)
     throw InputError(file.path() + ": " + value + ": expected frames x N x 3");
   time_ = h5::read<double>(file, time);
+  for (double t : time_)
+    if (!std::isfinite(t)) throw InputError(file.path() + ": " + time + ": a NaN or infinity; expected finite times");
   if (time_.size() != dims[0])
     throw InputError(file.path() + ": " + time + ": " + std::to_string(time_.size()) +
                      " times for " + std::to_string(dims[0]) + " frames");
   particles_ = static_cast<long>(dims[1]);
   dataset_ = H5Dopen2(file.id(), value.c_str(), H5P_DEFAULT);
-  if (dataset_ < 0) throw InputError(file.path() + ": cannot open " + value);
+  if (dataset_ < 0) throw InputError(file.path() + ": cannot open " + value + "; expected a dataset");
   space_ = H5Dget_space(dataset_);
 }
 
@@ -41,7 +44,13 @@ void H5mdFrames::read_block(long frame, int component, double* out) const {
   const herr_t status = H5Dread(dataset_, H5T_NATIVE_DOUBLE, memory, space_, H5P_DEFAULT, out);
   H5Sclose(memory);
   if (status < 0)
-    throw InputError(file_.path() + ": " + value_ + ": cannot read frame " + std::to_string(frame));
+    throw InputError(file_.path() + ": " + value_ + ": cannot read frame " + std::to_string(frame) +
+                     "; expected frames x N x 3 numbers");
+  const long values = particles_ * (component < 0 ? 3 : 1);
+  for (long k = 0; k < values; ++k)
+    if (!std::isfinite(out[k]))
+      throw InputError(file_.path() + ": " + value_ + ": frame " + std::to_string(frame) +
+                       " holds a NaN or infinity; expected finite positions");
 }
 
 Positions H5mdFrames::read(long frame) const {

@@ -11,12 +11,17 @@ namespace {
 Series read_one(const h5::File& run, const std::string& wall) {
   const std::string group = layout::wall_normal_stress(wall);
   if (!run.exists(group + "/value"))
-    throw InputError(run.path() + ": " + group + ": missing; expected the wall stress series of a Couette run");
+    throw InputError(run.path() + ": " + group + "/value: missing; expected the wall stress series of a Couette run");
   Series s;
   s.time = h5::read<double>(run, group + "/time");
   s.value = h5::read<double>(run, group + "/value");
   if (s.time.size() != s.value.size())
-    throw InputError(run.path() + ": " + group + ": time and value differ in length");
+    throw InputError(run.path() + ": " + group + ": time and value differ in length; expected one value per time");
+  for (const auto* series : {&s.time, &s.value})
+    for (std::size_t k = 0; k < series->size(); ++k)
+      if (!std::isfinite((*series)[k]))
+        throw InputError(run.path() + ": " + group + (series == &s.time ? "/time" : "/value") + ": sample " +
+                         std::to_string(k) + " is a NaN or infinity; expected finite numbers");
   return s;
 }
 
@@ -38,8 +43,8 @@ Series read_wall_stress(const h5::File& run, const std::string& wall, double lo,
       s.value.push_back(all.value[k]);
     }
   if (s.time.size() < std::max<std::size_t>(minimum, 2))
-    throw InputError(run.path() + ": " + where + ": " + std::to_string(s.time.size()) +
-                     " stress samples in the window; expected at least " + std::to_string(minimum));
+    throw InputError(where + ": " + std::to_string(s.time.size()) + " stress samples of " + run.path() +
+                     " in the window; expected at least " + std::to_string(minimum));
   s.dt = (s.time.back() - s.time.front()) / static_cast<double>(s.time.size() - 1);
   for (std::size_t k = 1; k < s.time.size(); ++k)
     if (std::abs(s.time[k] - s.time[k - 1] - s.dt) > 1e-6 * s.dt)

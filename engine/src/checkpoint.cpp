@@ -8,7 +8,7 @@ std::vector<double> flat(const Eigen::MatrixXd& m) { return std::vector<double>(
 template <class M>
 void unflat(const h5::File& f, const std::string& path, M& m) {
   auto v = h5::read<typename M::Scalar>(f, path);
-  if (v.size() != static_cast<std::size_t>(m.size())) throw InputError(f.path() + ": " + path + ": wrong size");
+  if (v.size() != static_cast<std::size_t>(m.size())) throw InputError(f.path() + ": " + path + ": wrong size; expected a checkpoint of this scene");
   std::copy(v.begin(), v.end(), m.data());
 }
 
@@ -33,7 +33,7 @@ void load_state(const h5::File& f, State& s) {
   unflat(f, g + "t", s.t);
   unflat(f, g + "image", s.image);
   auto c = h5::read<std::uint64_t>(f, g + "counter");
-  if (c.size() != s.counter.size()) throw InputError(f.path() + ": " + g + "counter: wrong size");
+  if (c.size() != s.counter.size()) throw InputError(f.path() + ": " + g + "counter: wrong size; expected a checkpoint of this scene");
   std::copy(c.begin(), c.end(), s.counter.begin());
   unflat(f, g + "last_collision", s.last_collision);
 }

@@ -1,6 +1,10 @@
 #include "granular/h5.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <type_traits>
+
+#include <filesystem>
 
 #include "granular/error.hpp"
 
@@ -8,8 +12,14 @@ namespace granular::h5 {
 namespace {
 
 // HDF5 prints its own error stack unless told not to; we report our own.
+// No HDF5 clean-up at exit either: after a failed close (a full disk) the
+// library keeps the file half-closed and its exit handler crashes on it
+// (HDF5 1.10); every file is closed explicitly anyway.
 struct QuietErrors {
-  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  QuietErrors() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const QuietErrors quiet_errors;
 
@@ -42,29 +52,39 @@ class Handle {
   herr_t (*closer_)(hid_t);
 };
 
+// The system's reason, when the last failed call left one.
+std::string reason() {
+  const int e = errno;
+  return e ? std::string(" (") + std::strerror(e) + ")" : std::string();
+}
+
 [[noreturn]] void fail_write(const File& f, const std::string& what) {
-  throw std::runtime_error(f.path() + ": cannot write " + what);
+  throw OutputError(f.path() + ": cannot write " + what + reason() + "; expected a writable folder with free space");
 }
 
 Handle open_object(const File& f, const std::string& object) {
   Handle h(H5Oopen(f.id(), object.c_str(), H5P_DEFAULT), H5Oclose);
-  if (!h.ok()) throw InputError(f.path() + ": missing " + object);
+  if (!h.ok()) throw InputError(f.path() + ": missing " + object + "; expected it in this kind of file");
   return h;
 }
 
 }  // namespace
 
 File File::create(const std::string& path) {
+  errno = 0;
   hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw InputError(path + ": cannot create the file (is the folder there and writable?)");
+  if (id < 0) throw OutputError(path + ": cannot create the file" + reason() + "; expected a writable folder");
   return File(id, path);
 }
 
 File File::open(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file; expected an HDF5 file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": not a regular file; expected an HDF5 file");
   htri_t is_h5 = H5Fis_hdf5(path.c_str());
-  if (is_h5 <= 0) throw InputError(path + ": not a readable HDF5 file");
+  if (is_h5 <= 0) throw InputError(path + ": not an HDF5 file (no HDF5 signature); expected an HDF5 file");
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id < 0) throw InputError(path + ": cannot open as HDF5 (truncated or damaged?)");
+  if (id < 0) throw InputError(path + ": cannot open as HDF5 (truncated or damaged); expected a complete HDF5 file");
   return File(id, path);
 }
 
@@ -85,6 +105,17 @@ File::~File() { close(); }
 void File::close() {
   if (id_ >= 0) H5Fclose(id_);
   id_ = -1;
+}
+
+void File::finish() {
+  if (id_ < 0) return;
+  errno = 0;
+  const herr_t flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL);
+  const std::string why = reason();
+  const herr_t closed = H5Fclose(id_);
+  id_ = -1;
+  if (flushed < 0 || closed < 0)
+    throw OutputError(path_ + ": cannot write the file" + why + "; expected a writable folder with free space");
 }
 
 bool File::exists(const std::string& object) const {
@@ -137,12 +168,12 @@ void write(const File& f, const std::string& path, const std::vector<T>& data, D
 }
 
 Dims shape(const File& f, const std::string& path) {
-  if (!f.exists(path)) throw InputError(f.path() + ": missing dataset " + path);
+  if (!f.exists(path)) throw InputError(f.path() + ": missing dataset " + path + "; expected it in this kind of file");
   Handle set(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!set.ok()) throw InputError(f.path() + ": " + path + " is not a dataset");
+  if (!set.ok()) throw InputError(f.path() + ": " + path + " is not a dataset; expected a dataset");
   Handle space(H5Dget_space(set.get()), H5Sclose);
   int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank < 0) throw InputError(f.path() + ": cannot read the shape of " + path);
+  if (rank < 0) throw InputError(f.path() + ": cannot read the shape of " + path + "; expected a simple dataset");
   Dims dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   return dims;
@@ -156,7 +187,7 @@ std::vector<T> read(const File& f, const std::string& path, Dims* dims_out) {
   std::vector<T> data(total);
   Handle set(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT), H5Dclose);
   if (total > 0 && H5Dread(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
-    throw InputError(f.path() + ": cannot read " + path + " (truncated file or wrong type?)");
+    throw InputError(f.path() + ": cannot read " + path + " (truncated file or wrong type); expected numbers");
   if (dims_out) *dims_out = dims;
   return data;
 }
@@ -188,7 +219,7 @@ void write_attr_array(const File& f, const std::string& object, const std::strin
 Handle open_attr(const File& f, const std::string& object, const std::string& name) {
   Handle obj = open_object(f, object);
   Handle attr(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
-  if (!attr.ok()) throw InputError(f.path() + ": missing attribute " + object + "@" + name);
+  if (!attr.ok()) throw InputError(f.path() + ": missing attribute " + object + "@" + name + "; expected it in this kind of file");
   return attr;
 }
 
@@ -197,7 +228,7 @@ T read_attr_scalar(const File& f, const std::string& object, const std::string& 
   Handle attr = open_attr(f, object, name);
   T value{};
   if (H5Aread(attr.get(), native_type<T>(), &value) < 0)
-    throw InputError(f.path() + ": attribute " + object + "@" + name + " is not a number");
+    throw InputError(f.path() + ": attribute " + object + "@" + name + " is not a number; expected a number");
   return value;
 }
 
@@ -233,13 +264,13 @@ std::string read_attr_string(const File& f, const std::string& object, const std
   Handle attr = open_attr(f, object, name);
   Handle type(H5Aget_type(attr.get()), H5Tclose);
   if (H5Tget_class(type.get()) != H5T_STRING)
-    throw InputError(f.path() + ": attribute " + object + "@" + name + " is not a string");
+    throw InputError(f.path() + ": attribute " + object + "@" + name + " is not a string; expected a string");
   if (H5Tis_variable_str(type.get()) > 0) {
     char* text = nullptr;
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mem.get(), H5T_VARIABLE);
     if (H5Aread(attr.get(), mem.get(), &text) < 0 || !text)
-      throw InputError(f.path() + ": cannot read attribute " + object + "@" + name);
+      throw InputError(f.path() + ": cannot read attribute " + object + "@" + name + "; expected a string");
     std::string out(text);
     H5free_memory(text);
     return out;
@@ -247,7 +278,7 @@ std::string read_attr_string(const File& f, const std::string& object, const std
   std::size_t size = H5Tget_size(type.get());
   std::string out(size, '\0');
   if (H5Aread(attr.get(), type.get(), out.data()) < 0)
-    throw InputError(f.path() + ": cannot read attribute " + object + "@" + name);
+    throw InputError(f.path() + ": cannot read attribute " + object + "@" + name + "; expected a string");
   out.resize(out.find('\0') == std::string::npos ? size : out.find('\0'));
   return out;
 }

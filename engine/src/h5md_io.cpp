@@ -74,17 +74,19 @@ World read_initial_world(const Scene& scene, const h5::File& f) {
   auto r = h5::read<double>(f, "/particles/grains/position/value", &dims);
   if (dims.size() != 3 || dims[1] != static_cast<hsize_t>(scene.count) || dims[2] != 3)
     throw InputError(f.path() + ": /particles/grains/position/value: expected 1 x " + std::to_string(scene.count) +
-                     " x 3 for the scene's /grains/count; was it made for another scene?");
+                     " x 3 for the scene's /grains/count; expected a file made for this scene");
   const double d = h5::read_attr_double(f, "/particles/grains", "diameter");
   if (std::abs(d - scene.diameter) > 1e-12 * scene.diameter)
     throw InputError(f.path() + ": /particles/grains@diameter: " + std::to_string(d) +
-                     " differs from the scene's " + std::to_string(scene.diameter) + " (another box or solid fraction)");
+                     " differs from the scene's " + std::to_string(scene.diameter) +
+                     " (another box or solid fraction); expected a file made for this scene");
   auto v = h5::read<double>(f, "/particles/grains/velocity/value");
   auto img = h5::read<std::int32_t>(f, "/particles/grains/image/value");
   const int ng = scene.count;
   for (std::size_t k = 0; k < 3 * static_cast<std::size_t>(ng); ++k) {
     if (!std::isfinite(r[k]) || !std::isfinite(v[k]))
-      throw InputError(f.path() + ": /particles/grains: a position or velocity is not finite");
+      throw InputError(f.path() + ": /particles/grains/" + (std::isfinite(r[k]) ? "velocity" : "position") +
+                       "/value: grain " + std::to_string(k / 3) + " is not finite; expected finite numbers");
     s.r.data()[k] = r[k];
     s.v.data()[k] = v[k];
     s.image.data()[k] = img[k];
@@ -97,7 +99,7 @@ World read_initial_world(const Scene& scene, const h5::File& f) {
     auto rw = h5::read<double>(f, "/particles/walls/position/value", &dims);
     if (dims[1] != static_cast<hsize_t>(s.walls()))
       throw InputError(f.path() + ": /particles/walls/position/value: expected " + std::to_string(s.walls()) +
-                       " wall hemispheres for the scene's /geometry/walls/lattice");
+                       " wall hemispheres for the scene's /geometry/walls/lattice; expected a file made for this scene");
     std::copy(rw.begin(), rw.end(), s.r.data() + 3 * ng);
   }
   return world;

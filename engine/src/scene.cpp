@@ -76,7 +76,11 @@ std::string expected_at(const json& schema, const std::string& pointer) {
   return out;
 }
 
+void refuse_unknown_keys(const json& schema, const json& node, const json& value, const std::string& pointer,
+                         const std::string& origin);
+
 void validate(const json& schema_json, const json& value, const std::string& origin) {
+  refuse_unknown_keys(schema_json, schema_json, value, "", origin);
   static const std::unique_ptr<valijson::Schema> schema = [&] {
     auto s = std::make_unique<valijson::Schema>();
     valijson::SchemaParser parser;
@@ -99,11 +103,36 @@ void validate(const json& schema_json, const json& value, const std::string& ori
   }
   const std::string pointer = pointer_of(best.context);
   const std::string expected = expected_at(schema_json, pointer);
-  throw InputError(origin + ": " + pointer + ": " + (expected.empty() ? "" : expected + "; ") + best.description);
+  throw InputError(one_line(origin + ": " + pointer + ": " + (expected.empty() ? "" : expected + "; ") + best.description));
 }
 
 [[noreturn]] void refuse(const std::string& origin, const std::string& pointer, const std::string& what) {
-  throw InputError(origin + ": " + pointer + ": " + what);
+  throw InputError(one_line(origin + ": " + pointer + ": " + what));
+}
+
+// RFC 6901: "~" and "/" inside a key.
+std::string pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return out;
+}
+
+// An unknown key, named by its own pointer (valijson names only the object that holds it).
+void refuse_unknown_keys(const json& schema, const json& node, const json& value, const std::string& pointer,
+                         const std::string& origin) {
+  const json& s = resolve(schema, node);
+  if (!value.is_object() || !s.contains("properties")) return;
+  const json& known = s["properties"];
+  const bool closed = s.contains("additionalProperties") && s["additionalProperties"] == false;
+  for (const auto& [key, sub] : value.items()) {
+    if (known.contains(key)) {
+      refuse_unknown_keys(schema, known[key], sub, pointer + "/" + pointer_token(key), origin);
+    } else if (closed) {
+      std::string names;
+      for (const auto& [name, unused] : known.items()) names += (names.empty() ? "" : ", ") + name;
+      refuse(origin, pointer + "/" + pointer_token(key), "unknown key; expected one of " + names);
+    }
+  }
 }
 
 std::string num(double x) {
@@ -128,7 +157,7 @@ double Scene::stress_scale() const {
 
 double Scene::seconds(const nlohmann::json& interval, const std::string& where) const {
   if (interval.contains("time")) return interval["time"].get<double>();
-  if (!has_t_star()) refuse(file, where + "/t_star", "t* needs a Couette scene with moving walls; give \"time\" in seconds");
+  if (!has_t_star()) refuse(file, where + "/t_star", "t* needs a Couette scene with moving walls; expected \"time\" in seconds");
   return interval["t_star"].get<double>() * seconds_per_t_star();
 }
 
@@ -149,8 +178,8 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
     const json& w = g["walls"];
     s.walls = WallSpec{w["lattice"][0], w["lattice"][1], w["jitter"], w["speed"]};
   }
-  if (s.couette() && !s.walls) refuse(origin, "/geometry/walls", "a Couette scene needs walls {lattice, speed}");
-  if (!s.couette() && s.walls) refuse(origin, "/geometry/walls", "a periodic scene has no walls");
+  if (s.couette() && !s.walls) refuse(origin, "/geometry/walls", "missing; expected walls {lattice, speed} in a Couette scene");
+  if (!s.couette() && s.walls) refuse(origin, "/geometry/walls", "a periodic scene has no walls; expected none, or kind \"couette\"");
 
   s.count = value["grains"]["count"];
   s.solid_fraction = value["grains"]["solid_fraction"];
@@ -165,7 +194,7 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   if (!c["V0"].is_null()) s.collision.V0 = c["V0"].get<double>();
   if (!c["tc"].is_null()) s.collision.tc = c["tc"].get<double>();
   if (s.collision.rough() && !s.collision.beta0)
-    refuse(origin, "/collision/beta0", "friction > 0 needs beta0, a number in [-1, 1]");
+    refuse(origin, "/collision/beta0", "missing; expected a number in [-1, 1] when friction > 0");
 
   const json& init = value["initialise"];
   s.temperature = init["temperature"];
@@ -179,20 +208,20 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
     if (periodic && s.box[d] < 3 * sigma)
       refuse(origin, "/geometry/box/" + std::to_string(d),
              "periodic side " + num(s.box[d]) + " is under 3 grain diameters (" + num(3 * sigma) +
-                 "); use more grains or a lower solid fraction");
+                 "); expected at least 3: use more grains or a lower solid fraction");
   }
   double free_volume = volume;
   if (s.couette()) {
     if (s.box.z() < 2 * sigma)
       refuse(origin, "/geometry/box/2", "Lz = " + num(s.box.z()) + " is under two grain diameters (" +
-                                            num(2 * sigma) + ")");
+                                            num(2 * sigma) + "); expected at least 2 sigma");
     for (int d = 0; d < 2; ++d) {
       int n = d == 0 ? s.walls->nx : s.walls->ny;
       double spacing = s.box[d] / n;
       if (spacing < 0.5 * sigma || spacing > 2 * sigma)
         refuse(origin, "/geometry/walls/lattice/" + std::to_string(d),
                "wall spacing " + num(spacing) + " must be between half and twice the grain diameter " +
-                   num(sigma) + ": the lattice does not fit the box");
+                   num(sigma) + "; expected a lattice that fits the box");
     }
     // Hemispheres of both walls take their volume out of the gap.
     free_volume -= 2.0 * s.walls->nx * s.walls->ny * M_PI * std::pow(sigma, 3) / 12;
@@ -202,7 +231,7 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   if (packing >= kRandomClosePacking)
     refuse(origin, "/grains/solid_fraction",
            "the grains would fill " + num(packing) + " of the free volume, at or above random close packing (" +
-               num(kRandomClosePacking) + "): unreachable");
+               num(kRandomClosePacking) + "): unreachable; expected a lower solid fraction");
 
   const json& r = value["run"];
   const json& end = r["end"];
@@ -230,16 +259,23 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   return s;
 }
 
-Scene load_scene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the scene file");
+Scene scene_from_text(const std::string& text, const std::string& origin) {
   json value;
   try {
-    value = json::parse(in);
+    value = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(path + ": malformed JSON at byte " + std::to_string(e.byte) + ": expected a JSON object");
+    throw InputError(origin + ": malformed JSON at byte " + std::to_string(e.byte) + ": expected a JSON object");
+  } catch (const json::exception& e) {  // e.g. a number beyond the range of a double
+    throw InputError(origin + ": unreadable JSON (" + std::string(e.what()) + "); expected a JSON object");
   }
-  return scene_from_json(value, path);
+  return scene_from_json(value, origin);
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": --config: cannot read the scene file; expected a readable JSON file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return scene_from_text(text, path);
 }
 
 }  // namespace granular

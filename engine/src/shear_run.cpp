@@ -85,6 +85,7 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   engine.log.free_times_from = scene.free_times_from;
   Recorder recorder(scene);
   const std::string checkpoint = checkpoint_path(args.out);
+  remove_leftovers(checkpoint, kCheckpointWriting);  // of killed runs: we hold the output's lock
   const std::string scene_json = scene.json.dump();
   double cpu_before = 0;
   if (args.resume && std::filesystem::exists(checkpoint)) {
@@ -127,7 +128,7 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
       std::error_code ec;
       std::filesystem::remove(checkpoint, ec);
       throw InputError(scene.file + ": /collision/tc: inelastic collapse at t = " + std::to_string(engine.now()) +
-                       " s (" + why + "); set collision.tc, the TC model's time (e.g. 1e-6 s), to run on");
+                       " s (" + why + "); expected collision.tc, the TC model's time (e.g. 1e-6 s), to run on");
     }
     progress.update(engine.now() / per_unit, engine.log.collisions());
     const bool due = std::chrono::steady_clock::now() - last_checkpoint >

@@ -1,10 +1,15 @@
 #include "granular/stage.hpp"
 
+#include <fcntl.h>
 #include <openssl/evp.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -34,24 +39,84 @@ int run_stage(int argc, char** argv, const StageSpec& spec,
   }
   try {
     Scene scene = load_scene(args.config);
+    OutputLock lock(args.out);
+    remove_leftovers(args.out, ".tmp-");
     return body(args, scene);
   } catch (const InputError& e) {
-    std::cerr << spec.name << ": " << e.what() << "\n";
+    std::cerr << spec.name << ": " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << spec.name << ": " << one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << spec.name << ": internal error: " << e.what() << "\n";
+    std::cerr << spec.name << ": internal error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }
 
 h5::File open_input(const std::string& path, const std::string& stage) {
-  h5::File f = h5::File::open(path);
+  const std::string want = "; expected an HDF5 file written by `" + stage + "`";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": --in: no such file" + want);
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": --in: not a regular file" + want);
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": --in: not an HDF5 file" + want);
+  h5::File f = [&] {
+    try {
+      return h5::File::open(path);
+    } catch (const InputError&) {
+      throw InputError(path + ": --in: cannot open as HDF5 (truncated or damaged)" + want);
+    }
+  }();
   if (!h5::has_attr(f, "/parameters", "stage"))
     throw InputError(path + ": /parameters@stage: missing; expected a file written by `" + stage + "`");
   std::string writer = h5::read_attr_string(f, "/parameters", "stage");
   if (writer != stage)
     throw InputError(path + ": /parameters@stage: written by `" + writer + "`, expected `" + stage + "`");
   return f;
+}
+
+OutputLock::OutputLock(const std::string& out) : path_(out + ".lock") {
+  while (true) {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw OutputError(out + ": --out: cannot create files beside it (" + std::strerror(errno) +
+                        "); expected an existing, writable folder");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char holder[32] = {};
+      const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      throw OutputError(out + ": --out: another process (pid " + std::string(holder, n > 0 ? n : 0) +
+                        ") is writing it now; expected one writer per output");
+    }
+    // The previous holder may have removed the file between our open and flock: lock the one that is there.
+    struct stat held {}, named {};
+    if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+        held.st_dev == named.st_dev)
+      break;
+    ::close(fd_);
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+    // Only the holder's pid in messages is lost; the lock itself holds.
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ < 0) return;
+  ::unlink(path_.c_str());  // while still holding the lock
+  ::close(fd_);
+}
+
+void remove_leftovers(const std::string& out, const std::string& infix) {
+  const std::filesystem::path target(out);
+  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+  const std::string prefix = target.filename().string() + infix;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) == 0) std::filesystem::remove(entry.path(), ec);
+  }
 }
 
 AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
@@ -65,18 +130,19 @@ AtomicOutput::~AtomicOutput() {
 void AtomicOutput::commit() {
   std::error_code ec;
   std::filesystem::rename(temporary_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary_ + " to " + path_ + ": " + ec.message());
+  if (ec)
+    throw OutputError(path_ + ": --out: cannot rename " + temporary_ + " to it (" + ec.message() +
+                      "); expected a writable folder");
   committed_ = true;
 }
 
 void write_output(const StageArgs& args, const Scene& scene, const std::string& stage,
                   const std::function<void(const h5::File&)>& fill) {
   AtomicOutput out(args.out);
-  {
-    const h5::File f = h5::File::create(out.temporary());
-    write_provenance(f, scene, stage, args.in);
-    fill(f);
-  }
+  h5::File f = h5::File::create(out.temporary());
+  write_provenance(f, scene, stage, args.in);
+  fill(f);
+  f.finish();  // a full disk shows here, before the rename
   out.commit();
 }
 

@@ -21,7 +21,11 @@ void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::Vec
 void save_events(const h5::File& f, const std::vector<Event>& events);
 std::vector<Event> load_events(const h5::File& f);
 
-// Writes atomically (temporary name, then rename).
+// A checkpoint being written is CHECKPOINT + this + the writer's pid.
+inline constexpr const char* kCheckpointWriting = ".writing-";
+
+// Writes atomically (temporary name, then rename). Throws OutputError (the
+// previous checkpoint intact) when the file cannot be written.
 template <class Rule>
 void save_checkpoint(const std::string& path, const std::string& scene_json, const Engine<Rule>& engine,
                      const Recorder& recorder, double cpu_seconds);

@@ -2,6 +2,7 @@
 // Template part of checkpoint.hpp.
 #include <cstdio>
 #include <filesystem>
+#include <unistd.h>
 
 #include "granular/error.hpp"
 
@@ -10,8 +11,10 @@ namespace granular {
 template <class Rule>
 void save_checkpoint(const std::string& path, const std::string& scene_json, const Engine<Rule>& engine,
                      const Recorder& recorder, double cpu_seconds) {
-  const std::string temporary = path + ".writing";
-  {
+  // Unique to this process; a complete file replaces the old checkpoint only
+  // by the rename, so a failure anywhere leaves the previous one as it was.
+  const std::string temporary = path + kCheckpointWriting + std::to_string(::getpid());
+  try {
     h5::File f = h5::File::create(temporary);
     h5::make_group(f, "/checkpoint");
     h5::write_attr(f, "/checkpoint", "scene_json", scene_json);
@@ -22,8 +25,12 @@ void save_checkpoint(const std::string& path, const std::string& scene_json, con
     save_events(f, engine.queue().events());
     save_log(f, engine.log, engine.stats);
     recorder.save(f, "/checkpoint/recorder");
+    f.finish();
+    std::filesystem::rename(temporary, path);
+  } catch (const std::exception& e) {
+    std::remove(temporary.c_str());
+    throw OutputError(std::string(e.what()) + "; the previous checkpoint, if any, is intact in " + path);
   }
-  std::filesystem::rename(temporary, path);
 }
 
 template <class Rule>
@@ -31,7 +38,7 @@ double load_checkpoint(const std::string& path, const std::string& scene_json, E
                        Recorder& recorder) {
   h5::File f = h5::File::open(path);
   if (h5::read_attr_string(f, "/checkpoint", "scene_json") != scene_json)
-    throw InputError(path + ": /checkpoint@scene_json: the checkpoint was made for another scene; remove it to start again");
+    throw InputError(path + ": /checkpoint@scene_json: the checkpoint was made for another scene; expected one of this scene (remove it to start again)");
   load_state(f, state);
   Eigen::Matrix3Xd centre = engine.neighbourhoods().centre;
   Eigen::VectorXd reach = engine.neighbourhoods().reach;

@@ -11,6 +11,20 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A message on one line whatever it quotes (a JSON key may hold a newline).
+inline std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
+}
+
+// An output that cannot be written: the folder is missing or read-only, the
+// disk is full, another process writes the same file. Exit 2 as well: the
+// user must change something, and nothing half-written is left.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // A run that cannot go on for a physical reason (inelastic collapse, jamming).
 struct PhysicsError : std::runtime_error {
   using std::runtime_error::runtime_error;

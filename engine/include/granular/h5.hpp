@@ -26,6 +26,9 @@ class File {
   const std::string& path() const { return path_; }
   bool exists(const std::string& object) const;
   void close();
+  // Flushes and closes a file being written; throws OutputError naming the
+  // file (and the system's reason, e.g. no space left) when that fails.
+  void finish();
 
  private:
   File(hid_t id, std::string path) : id_(id), path_(std::move(path)) {}

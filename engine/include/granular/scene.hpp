@@ -75,6 +75,8 @@ struct Scene {
 // contradictions a schema cannot express. Throws InputError naming the file,
 // the JSON pointer and what was expected.
 Scene load_scene(const std::string& path);
+// The same from the file's text (`origin` names it in messages).
+Scene scene_from_text(const std::string& text, const std::string& origin);
 Scene scene_from_json(const nlohmann::json& json, const std::string& origin);
 
 // The schema text compiled into the programs.

@@ -29,6 +29,27 @@ int run_stage(int argc, char** argv, const StageSpec& spec,
 // Opens `path` for reading and checks that `stage` wrote it.
 h5::File open_input(const std::string& path, const std::string& stage);
 
+// One writer per output: an advisory lock (flock) on OUT.lock, held while the
+// stage runs, so that two programs given the same --out cannot clobber each
+// other (the second is refused at once). Creating the lock also shows early
+// that the output folder is there and writable. The file goes when the lock does.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& out);
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+  ~OutputLock();
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+// Removes files beside `out` whose names start with `out` + `infix`, left by
+// a killed process (temporaries carry the writer's pid). Call it holding the
+// output's lock: then no live process owns them.
+void remove_leftovers(const std::string& out, const std::string& infix);
+
 // An output written under a temporary name and renamed when complete, so a
 // killed stage never leaves a file that looks finished.
 class AtomicOutput {

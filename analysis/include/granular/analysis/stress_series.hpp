@@ -15,7 +15,8 @@ struct Series {
 
 // wall: "top", "bottom" or "mean" (of the two, sample by sample). Keeps the
 // samples with lo <= t* <= hi. Throws InputError if the series is missing,
-// unevenly sampled, or has fewer than `minimum` samples in the window.
+// unevenly sampled, or has fewer than `minimum` samples in the window;
+// `where` names the window's key ("scene.json: /analysis/spectra/window").
 Series read_wall_stress(const h5::File& run, const std::string& wall, double lo, double hi,
                         std::size_t minimum, const std::string& where);
 

@@ -1,0 +1,42 @@
+# The scene parser under libFuzzer (label: fuzz), compiled by clang++ since
+# the main build is GCC: optional, only where clang links -fsanitize=fuzzer
+# (Debian: clang and libclang-rt-14-dev). The corpus replay in
+# tests/faults/fuzz_regressions_test.cpp runs everywhere.
+find_program(GRANULAR_CLANGXX NAMES clang++ clang++-14)
+set(GRANULAR_FUZZ OFF)
+if(GRANULAR_CLANGXX)
+  set(probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
+  file(WRITE ${probe} "#include <cstdint>\n#include <cstddef>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+  execute_process(COMMAND ${GRANULAR_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+                  RESULT_VARIABLE probe_result OUTPUT_QUIET ERROR_QUIET)
+  if(probe_result EQUAL 0)
+    set(GRANULAR_FUZZ ON)
+  endif()
+endif()
+message(STATUS "scene fuzzer (clang -fsanitize=fuzzer): ${GRANULAR_FUZZ}")
+
+if(GRANULAR_FUZZ)
+  set(fuzzer ${CMAKE_BINARY_DIR}/bin/scene-fuzzer)
+  set(sources ${CMAKE_CURRENT_SOURCE_DIR}/scene_fuzzer.cpp ${CMAKE_SOURCE_DIR}/engine/src/scene.cpp
+              ${CMAKE_BINARY_DIR}/engine/schema_text.cpp)
+  add_custom_command(
+    OUTPUT ${fuzzer}
+    COMMAND ${GRANULAR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -DJSON_DIAGNOSTICS=1 -DVALIJSON_USE_EXCEPTIONS=1 -I${CMAKE_SOURCE_DIR}/engine/include
+            -isystem ${EIGEN3_INCLUDE_DIR} ${sources} -o ${fuzzer}
+    DEPENDS ${sources} ${CMAKE_SOURCE_DIR}/engine/include/granular/scene.hpp
+            ${CMAKE_SOURCE_DIR}/engine/include/granular/error.hpp
+    COMMENT "clang++ scene-fuzzer (libFuzzer, ASan, UBSan)")
+  add_custom_target(scene-fuzzer ALL DEPENDS ${fuzzer})
+  # A fixed time, a fixed seed; new inputs go to the build tree, crashes to
+  # fuzz-artifacts/ (copy one into tests/fuzz/regressions/ when fixed).
+  add_test(NAME fuzz_scene_parser
+           COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
+                   ${fuzzer} -max_total_time=60 -seed=1 -timeout=10 -rss_limit_mb=2048 -max_len=4096
+                   -dict=${CMAKE_CURRENT_SOURCE_DIR}/scene.dict
+                   -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-artifacts/
+                   ${CMAKE_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
+                   ${CMAKE_CURRENT_SOURCE_DIR}/regressions ${CMAKE_SOURCE_DIR}/config/scenes)
+  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 300)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-corpus ${CMAKE_BINARY_DIR}/fuzz-artifacts)
+endif()
