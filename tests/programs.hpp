@@ -16,7 +16,9 @@ namespace granular::testing {
 
 namespace fs = std::filesystem;
 
-inline const std::string kBin = GRANULAR_BIN_DIR;
+// The programs under test: this build's, or GRANULAR_TEST_BIN's (to hold
+// another build to the same contract).
+inline const std::string kBin = std::getenv("GRANULAR_TEST_BIN") ? std::getenv("GRANULAR_TEST_BIN") : GRANULAR_BIN_DIR;
 
 // A fresh folder, unique to this process (ctest -j runs suites side by side).
 inline fs::path scratch(const std::string& name) {

@@ -36,12 +36,12 @@ void check_run_matches(const h5::File& run, const Scene& scene) {
   if (dims.size() != 3 || dims[1] != static_cast<hsize_t>(scene.count))
     throw InputError(run.path() + ": " + value + ": " + (dims.size() == 3 ? std::to_string(dims[1]) : "?") +
                      " grains, but " + scene.file + " /grains/count is " + std::to_string(scene.count) +
-                     "; expected a run of this scene");
+                     "; expected a run of this scene, not of another scene");
   if (h5::has_attr(run, "/particles/grains", "diameter")) {
     const double d = h5::read_attr_double(run, "/particles/grains", "diameter");
     if (std::abs(d - scene.diameter) > 1e-9 * scene.diameter)
       throw InputError(run.path() + ": /particles/grains@diameter " + std::to_string(d) + " differs from " +
-                       scene.file + "'s " + std::to_string(scene.diameter) + "; expected a run of this scene");
+                       scene.file + "'s " + std::to_string(scene.diameter) + "; expected a run of this scene, not of another scene");
   }
 }
 

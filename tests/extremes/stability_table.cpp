@@ -57,6 +57,31 @@ int main(int argc, char** argv) {
          "| scene | grains | collisions | worst overlap | energy drift | outcome | test |\n"
          "|---|---|---|---|---|---|---|\n";
   for (const auto& [key, line] : table) out << line << "\n";
+  out << "\n## Bad input, faults, fuzzing\n\n"
+         "- `ctest -L faults`: tests/faults/bad_input_test.cpp gives every stage bad scenes (malformed,\n"
+         "  unknown keys, wrong types, out of range, contradictions), bad flags and bad HDF5 inputs\n"
+         "  (missing, not HDF5, empty, a folder, truncated, written by the wrong stage or for another\n"
+         "  scene, missing datasets and attributes, NaN in positions, velocities and time series); each\n"
+         "  must print one line naming the file, the key or path and what was expected, exit 2, and\n"
+         "  leave its folder as it was (its row above counts them). tests/faults/faults_test.cpp kills\n"
+         "  `shear` with SIGKILL at random moments and resumes it to the uninterrupted result, fills the\n"
+         "  disk (a file size limit) while a checkpoint is written, points --out into a missing folder,\n"
+         "  and runs two programs into one folder and two onto one --out at once.\n"
+         "- `ctest -L fuzz`: the scene parser under libFuzzer (clang, ASan, UBSan) for 60 s from\n"
+         "  tests/fuzz/corpus and the paper's scenes; a crash lands in build/fuzz-artifacts/ and, once\n"
+         "  fixed, goes to tests/fuzz/regressions/, which tests/faults/fuzz_regressions_test.cpp replays\n"
+         "  in every build.\n\n"
+         "## Known limits\n\n"
+         "- A cooling gas (no shear, e < 1) whose run.end is only a collision count: its collisions come\n"
+         "  ever more slowly in simulated time (Haff's law), so a fine run.sample records samples without\n"
+         "  bound before the count is reached. Give such a run an end in time.\n"
+         "- A run that ends only by collisions ends early, with a note, when no event is left (grains at\n"
+         "  rest, a lone grain) or no collision came in max(1e7, 1000 N) events (a lone grain drifting\n"
+         "  along a wall): it could never reach its count.\n"
+         "- The full disk is simulated by a file size limit (EFBIG), the unwritable folder by a missing\n"
+         "  one or a path through a regular file: the tests run as root, which no permission stops.\n"
+         "- A stage killed by SIGKILL leaves OUT.lock and OUT.tmp-PID (shear: OUT.checkpoint.writing-PID)\n"
+         "  behind; the next run of the same output removes them.\n";
   std::cout << "stability-table: " << fresh << " rows from this run, " << table.size() << " in " << doc.string()
             << (failed ? ", " + std::to_string(failed) + " failed" : std::string()) << "\n";
   return failed ? 1 : 0;

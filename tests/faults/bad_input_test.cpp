@@ -178,6 +178,9 @@ TEST_F(BadInput, SchemaViolations) {
   scene_everywhere("tc-negative", with(g, "/collision/tc", -1).dump(), "/collision/tc");
   scene_everywhere("V0-zero", with(g, "/collision/V0", 0).dump(), "/collision/V0");
   scene_everywhere("order-l", with(g, "/analysis/order/l", {4, 40}).dump(), "/analysis/order/l/1");
+  // Beyond an int: would wrap to 1 hemisphere if read unchecked.
+  scene_everywhere("lattice-huge", with(g, "/geometry/walls/lattice/0", 4294967297LL).dump(), "/geometry/walls/lattice/0");
+  scene_everywhere("bins-huge", with(g, "/run/profile_bins", 4294967297LL).dump(), "/run/profile_bins");
   scene_everywhere("wall-enum", with(g, "/analysis/spectra/wall", "left").dump(), "/analysis/spectra/wall");
 }
 
