@@ -21,6 +21,10 @@ namespace {
 
 using nlohmann::json;
 
+// The engine's cells are a diameter and a neighbourhood skin wide
+// (engine.hpp, kDefaultSkin = 0.3), and a periodic side needs three of them.
+constexpr double kPeriodicSideDiameters = 3 * (1 + 0.3);
+
 // Random close packing, with a little margin: above it no compression gets there.
 constexpr double kRandomClosePacking = 0.645;
 
@@ -205,10 +209,10 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
   const double sigma = s.diameter;
   for (int d = 0; d < 3; ++d) {
     bool periodic = d < 2 || !s.couette();
-    if (periodic && s.box[d] < 3 * sigma)
+    if (periodic && s.box[d] < kPeriodicSideDiameters * sigma)
       refuse(origin, "/geometry/box/" + std::to_string(d),
-             "periodic side " + num(s.box[d]) + " is under 3 grain diameters (" + num(3 * sigma) +
-                 "); expected at least 3: use more grains or a lower solid fraction");
+             "periodic side " + num(s.box[d]) + " is under " + num(kPeriodicSideDiameters) + " grain diameters (" +
+                 num(kPeriodicSideDiameters * sigma) + "); expected at least that: use more grains or a lower solid fraction");
   }
   double free_volume = volume;
   if (s.couette()) {
