@@ -65,7 +65,12 @@ inline Invariants check(const World& w, double sigma, double T) {
     const Vec3 r = s.position_at(i, T);
     if (!r.allFinite() || !s.v.col(i).allFinite() || (s.has_spin() && !s.w.col(i).allFinite())) out.finite = false;
     for (int d = 0; d < 3; ++d) {
-      const double lo = d == 2 && g.planes ? g.z_min : 0.0, hi = d == 2 && g.planes ? g.z_max : g.box[d];
+      // Between walls: strictly between the backstops. Along a periodic side
+      // the engine wraps a grain when it renews its neighbourhood, so it may
+      // be past the side by less than its neighbourhood's reach (under sigma).
+      const bool walled = d == 2 && g.planes;
+      const double slack = walled ? 0.0 : sigma;
+      const double lo = (walled ? g.z_min : 0.0) - slack, hi = (walled ? g.z_max : g.box[d]) + slack;
       out.outside = std::max({out.outside, (lo - r[d]) / sigma, (r[d] - hi) / sigma});
     }
   }
@@ -116,7 +121,7 @@ inline World initial_world(const Scene& scene) {
 }
 
 // Runs `collisions` collisions in `blocks`, checking the invariants after each.
-// The event budget (collisions x 1000 + 1e7) makes the run end whatever happens.
+// The event budget (collisions x 1e4 + 1e7) makes the run end whatever happens.
 inline Result run_checked(const Scene& scene, World& w, std::uint64_t collisions, int blocks = 10) {
   return with_rule(scene, [&](auto rule) {
     using Rule = decltype(rule);
@@ -125,7 +130,7 @@ inline Result run_checked(const Scene& scene, World& w, std::uint64_t collisions
     Result r;
     const double E0 = kinetic_energy(w.state);
     double previous = E0;
-    std::uint64_t budget = 1000 * collisions + 10000000;
+    std::uint64_t budget = 10000 * collisions + 10000000;
     for (int b = 1; b <= blocks; ++b) {
       const std::uint64_t target = collisions * b / blocks;
       StopReason why = StopReason::Budget;

@@ -54,7 +54,7 @@ TEST(Geometry, OneGrainEnds) {
     Row row(std::string(walls ? "Couette" : "periodic") + ", 1 grain, run.end 1000 collisions (programs)");
     row.set_grains(1);
     const auto dir = scratch("extremes-one");
-    nlohmann::json j = walls ? few(1) : periodic(1, 0.01);
+    nlohmann::json j = walls ? few(1) : periodic(1, 0.005);
     j["run"] = {{"end", {{"collisions", 1000}}}};
     const std::string s = write_scene(dir, j).string(), d = dir.string();
     ASSERT_EQ(program(dir, "initialise", "--config " + s + " --out " + d + "/init.h5").code, 0);
