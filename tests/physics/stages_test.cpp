@@ -106,7 +106,8 @@ TEST(Stages, BadScenesAreRefusedWithExitTwoAndNoOutput) {
 TEST(Stages, SameSeedSameBitsAndResumeEqualsUninterrupted) {
   fs::path dir = scratch("bits");
   json j = couette();
-  j["run"]["end"] = {{"t_star", 8}};
+  // Long enough that the second SIGINT, 1.5 s into a resumed run, comes before its end.
+  j["run"]["end"] = {{"t_star", 20}};
   j["run"]["checkpoint_seconds"] = 0.2;
   fs::path scene = write_scene(dir, j);
   const std::string s = scene.string(), d = dir.string();
