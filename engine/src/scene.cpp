@@ -1,5 +1,7 @@
 #include "granular/scene.hpp"
 
+#include "granular/neighbourhoods.hpp"
+
 #include <cmath>
 #include <algorithm>
 #include <fstream>
@@ -21,9 +23,9 @@ namespace {
 
 using nlohmann::json;
 
-// The engine's cells are a diameter and a neighbourhood skin wide
-// (engine.hpp, kDefaultSkin = 0.3), and a periodic side needs three of them.
-constexpr double kPeriodicSideDiameters = 3 * (1 + 0.3);
+// The engine's cells are a diameter and a neighbourhood skin wide, and a
+// periodic side needs three of them.
+constexpr double kPeriodicSideDiameters = 3 * (1 + kDefaultSkin);
 
 // Random close packing, with a little margin: above it no compression gets there.
 constexpr double kRandomClosePacking = 0.645;

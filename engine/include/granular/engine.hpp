@@ -22,10 +22,6 @@ struct EngineStats {
 
 enum class StopReason { Time, Collisions, Budget };
 
-// Neighbourhoods reach this fraction of a diameter beyond contact: a wider
-// skin means fewer updates but more partners per prediction.
-constexpr double kDefaultSkin = 0.3;
-
 template <class Rule>
 class Engine {
  public:

@@ -16,6 +16,10 @@
 
 namespace granular {
 
+// Neighbourhoods reach this fraction of a diameter beyond contact: a wider
+// skin means fewer updates but more partners per prediction.
+constexpr double kDefaultSkin = 0.3;
+
 class Neighbourhoods {
  public:
   // Room for `particles`, every list empty.
