@@ -4,7 +4,6 @@
 
 #include "granular/engine.hpp"
 #include "granular/error.hpp"
-#include "granular/space_order.hpp"
 
 namespace granular {
 
@@ -60,7 +59,6 @@ PackingReport compress(const Scene& scene, World& world, const std::function<voi
   s.v.leftCols(s.grains).setZero();
   report.collisions = engine.log.collisions();
   report.largest_overlap = largest_overlap(world, sigma, 0.0);
-  order_grains_by_space(world, sigma);
   set_wall_motion(scene, world, true);
   return report;
 }

@@ -16,7 +16,7 @@ struct PackingReport {
   int rescales = 0;
 };
 
-// Places the grains of `world`, numbered in the order of space (space_order.hpp). Throws InputError naming /grains/solid_fraction
+// Places the grains of `world`. Throws InputError naming /grains/solid_fraction
 // when the packing jams before the target (the collision budget of the scene
 // runs out). `progress(fraction_reached)` is called now and then.
 PackingReport compress(const Scene& scene, World& world, const std::function<void(double)>& progress = {});
