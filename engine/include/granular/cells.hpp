@@ -27,7 +27,6 @@ class CellGrid {
   int locate(const Vec3& p) const;
   double lower(int d, int k) const { return lo_[d] + k * width_[d]; }
   double upper(int d, int k) const { return k + 1 == n_[d] ? lo_[d] + extent_[d] : lo_[d] + (k + 1) * width_[d]; }
-  const Vec3& width() const { return width_; }
 
   void insert(int i, int c);
   void remove(int i);
@@ -37,7 +36,8 @@ class CellGrid {
   template <class F>
   void for_neighbours(int c, F&& f) const;
 
-  // The raw lists, for checkpoints: the order in each cell decides ties.
+  // The raw lists (Engine::bytes counts them). Their order decides nothing:
+  // neighbourhood lists break ties by index.
   std::vector<std::int32_t> head_, next_, prev_, cell_;
 
  private:

@@ -43,7 +43,6 @@ class Engine {
   const Geometry& geometry() const { return geometry_; }
   const State& state() const { return state_; }
   const Neighbourhoods& neighbourhoods() const { return near_; }
-  const CellGrid& cells() const { return cells_; }
   const EventQueue& queue() const { return queue_; }
   const Rule& rule() const { return rule_; }
   // Memory of the engine's own arrays (cells, lists, queue, flight copies).
