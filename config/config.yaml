@@ -71,10 +71,13 @@ tradeoff:
         sample: [0.001]
         reference: {size: 0.3, t_star: 0.06, seeds: [1]}
   paper:
+    # Not in the paper report by default (make paper stays about an hour):
+    # run it with `snakemake --cores 2 tradeoff --config profile=paper`, or
+    # set report: true to make the report wait for it.
     # About 2 CPU-hours (docs/WORKFLOW.md): run B's first t* is most of each
     # run's cost (the packing relaxes under shear: about 1e8 collisions at
     # 4296 grains), run E costs about 1e5 collisions per grain per s.
-    report: true
+    report: false
     runs:
       B:
         seeds: [1, 2]
