@@ -49,7 +49,7 @@ class Engine {
   std::size_t bytes() const {
     return sizeof(std::int32_t) * (cells_.head_.size() + 3 * cells_.next_.size()) + near_.bytes() +
            (sizeof(Event) + sizeof(double) + 2 * sizeof(std::int32_t)) * queue_.events().size() +
-           sizeof(Flight) * flight_.size();
+           sizeof(Flight) * flight_.size() + sizeof(std::int32_t) * found_.size();
   }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events);
@@ -96,6 +96,7 @@ class Engine {
   Neighbourhoods near_;
   EventQueue queue_;
   std::vector<Flight> flight_;
+  std::vector<std::int32_t> found_;  // link_near's candidates: at most every particle
   double now_ = 0;
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
 };
@@ -113,6 +114,7 @@ Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::opt
   near_.reset(state_.size());
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
+  found_.resize(static_cast<std::size_t>(state_.size()));
 }
 
 template <class Rule>
@@ -157,13 +159,17 @@ void Engine<Rule>::link_near(int i, bool all) {
   const Vec3 ci = near_.centre.col(i);
   const double ri = near_.reach[i];
   const bool wall_i = state_.is_wall(i);
+  int n = 0;
   cells_.for_neighbours(cells_.cell_of(i), [&](int j, const Vec3& shift) {
     if (j == i || (!all && j < i) || (wall_i && state_.is_wall(j))) return;
     const double reach = ri + near_.reach[j];
     const Vec3 d = ci - near_.centre.col(j) - shift;
-    // A hair wider than the neighbourhoods, against round-off in the exit times.
-    if (d.squaredNorm() < reach * reach * (1 + 1e-9)) near_.link(i, j);
+    // A hair wider than the neighbourhoods, against round-off in the exit times. Noted without a
+    // branch (about one candidate in six overlaps, at random), linked afterwards.
+    found_[n] = j;
+    n += d.squaredNorm() < reach * reach * (1 + 1e-9);
   });
+  for (int k = 0; k < n; ++k) near_.link(i, found_[k]);
 }
 
 template <class Rule>
@@ -199,15 +205,12 @@ void Engine<Rule>::predict(int i) {
   // Leaving the neighbourhood: |d + v t| + sigma(t) / 2 = reach.
   Event best{now_ + exit_time(ri - near_.centre.col(i), vi, near_.reach[i] - 0.5 * sigma, 0.5 * growth_), 0, 0,
              EventKind::Renew};
-  if (geometry_.planes && !state_.is_wall(i)) {
-    const double vz = vi.z();
-    if (vz < 0) {
-      const double t = now_ + std::max(0.0, (ri.z() - geometry_.z_min) / -vz);
-      if (t < best.time) best = Event{t, 0, 0, EventKind::Plane};
-    } else if (vz > 0) {
-      const double t = now_ + std::max(0.0, (geometry_.z_max - ri.z()) / vz);
-      if (t < best.time) best = Event{t, 1, 0, EventKind::Plane};
-    }
+  if (geometry_.planes && !state_.is_wall(i) && vi.z() != 0) {
+    // Selects rather than branches on the sign of vz, which is a coin toss.
+    const bool down = vi.z() < 0;
+    const double gap = down ? ri.z() - geometry_.z_min : geometry_.z_max - ri.z();
+    const double t = now_ + std::max(0.0, gap / std::abs(vi.z()));
+    if (t < best.time) best = Event{t, down ? 0 : 1, 0, EventKind::Plane};
   }
   const double sigma2 = sigma * sigma;
   for (const int j : near_.of(i)) {
@@ -217,9 +220,10 @@ void Engine<Rule>::predict(int i) {
     double t;
     if (growth_ == 0) {  // pair_time without growth, with two early exits
       const double b = dr.dot(dv);
-      if (b >= 0) continue;  // receding: half of all candidates
       const double C = dr.squaredNorm() - sigma2;
-      if (C > -2 * b * (best.time - now_)) continue;  // t >= C / -2b: cannot beat the best, no root needed
+      // Receding (half of all candidates), or t >= C / -2b cannot beat the best: no root needed. One
+      // well-predicted branch for both, not an unpredictable one on the sign of b.
+      if ((b >= 0) | (C > -2 * b * (best.time - now_))) continue;
       const double disc = b * b - dv.squaredNorm() * C;
       if (disc <= 0) continue;
       t = now_ + std::max(0.0, C / (-b + std::sqrt(disc)));
