@@ -1,5 +1,5 @@
 #pragma once
-// The event loop: one earliest event per particle in a heap, invalidated by
+// The event loop: one earliest event per particle in a queue, invalidated by
 // per-particle counters, never by searching the queue. A template over the
 // collision rule, so a smooth scene runs without a single spin operation.
 // Partners come from neighbourhood lists (neighbourhoods.hpp); the cells are
@@ -48,8 +48,7 @@ class Engine {
   // Memory of the engine's own arrays (cells, lists, queue, flight copies).
   std::size_t bytes() const {
     return sizeof(std::int32_t) * (cells_.head_.size() + 3 * cells_.next_.size()) + near_.bytes() +
-           (sizeof(Event) + sizeof(double) + 2 * sizeof(std::int32_t)) * queue_.events().size() +
-           sizeof(Flight) * flight_.size() + sizeof(std::int32_t) * found_.size();
+           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(std::int32_t) * found_.size();
   }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events);

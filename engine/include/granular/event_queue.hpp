@@ -1,7 +1,16 @@
 #pragma once
-// One pending event per particle in an indexed 4-ary heap: O(log N) update,
-// O(1) look at the earliest. Ties are broken by particle index so that the
-// order of events never depends on the heap's layout (bit-identical resume).
+// One pending event per particle in a calendar queue (Brown, CACM 31, 1220,
+// 1988): a window of equal-width time buckets, each an unsorted list; only
+// the earliest non-empty bucket is sorted, in a small heap. Events beyond
+// the window (and kNever) wait in an overflow list until the window is used
+// up, then a new window is laid over them. Most updates are a list push and
+// pop instead of a sift through log N levels of a heap over all particles.
+//
+// The order is exactly that of a heap over (time, particle index): ties go
+// to the lower index, so the order of events never depends on the queue's
+// layout (bit-identical resume). A bucket holds a range of times, so equal
+// times always share a bucket and meet in the heap.
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -20,31 +29,69 @@ struct Event {
 class EventQueue {
  public:
   void reset(int particles);
-  int top() const { return heap_[0].particle; }
+  // The particle with the earliest (time, index); 0 when every event is
+  // kNever. Sorts the next bucket when the current one ran empty: a burst of
+  // set() calls (start, rescale, restore) costs no window work until asked.
+  int top() const {
+    if (heap_.empty()) settle();
+    return heap_.empty() ? 0 : heap_[0].particle;
+  }
   const Event& event(int i) const { return events_[i]; }
   const std::vector<Event>& events() const { return events_; }
   void set(int i, const Event& e);
-  // Rebuilds the heap from events, as after loading a checkpoint.
+  // Rebuilds the queue from events, as after loading a checkpoint.
   void rebuild(std::vector<Event> events);
+  // Memory of the queue's arrays.
+  std::size_t bytes() const;
 
  private:
-  // The heap holds the times beside the indices: comparisons stay in its own cache lines.
   struct Slot {
     double time;
     std::int32_t particle;
   };
+  // Where a particle's event waits: a bucket's (or the overflow's) doubly
+  // linked list, or the heap at `pos`. One 16-byte record per particle.
+  struct Link {
+    std::int32_t next, prev, bucket, pos;
+  };
+  static constexpr std::int32_t kHeap = -1;
   static bool before(const Slot& a, const Slot& b) {
     return a.time < b.time || (a.time == b.time && a.particle < b.particle);
   }
-  void sift_up(int pos, Slot s);
-  void sift_down(int pos, Slot s);
-  void place(int pos, const Slot& s) {
-    heap_[pos] = s;
-    where_[s.particle] = pos;
+  // The bucket an event at time t belongs in: kHeap up to the current
+  // bucket (earlier times included), buckets_ (the overflow) at and beyond
+  // the window's end. Monotone in t, so every event outside the heap is
+  // later than every event in it.
+  std::int32_t home(double t) const {
+    const double x = (t - base_) * inv_width_;
+    if (x < double(cur_ + 1)) return kHeap;
+    if (x < double(buckets_)) return static_cast<std::int32_t>(x);
+    return buckets_;
   }
+  void push_list(int i, std::int32_t b) const;
+  void pop_list(int i) const;
+  void push_heap(int i, double t) const;
+  void pop_heap(int i) const;
+  void sift_up(int pos, Slot s) const;
+  void sift_down(int pos, Slot s) const;
+  void place(int pos, const Slot& s) const {
+    heap_[pos] = s;
+    link_[s.particle].pos = pos;
+  }
+  void settle() const;
+  bool lay_window() const;
+  void clear_window() const;
+
   std::vector<Event> events_;
-  std::vector<Slot> heap_;
-  std::vector<std::int32_t> where_;
+  // The layout below changes in top() (settle), not the order it reports.
+  mutable std::vector<Link> link_;
+  mutable std::vector<std::int32_t> head_;  // buckets_ + 1 heads; the last one is the overflow
+  mutable std::vector<Slot> heap_;          // every event of the buckets up to cur_
+  mutable std::vector<double> scratch_;     // lay_window's offsets
+  std::int32_t buckets_ = 0;
+  mutable std::int32_t cur_ = -1;
+  mutable double base_ = 0, inv_width_ = 1;
+  mutable bool idle_ = false;  // nothing but kNever: settle() has nothing to do until a set()
 };
 
 }  // namespace granular
