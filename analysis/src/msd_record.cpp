@@ -13,22 +13,25 @@ namespace {
 
 enum Class { Crystal = 0, Fluid = 1 };
 
-// The grain fluid at every origin whose height at the first origin is nearest
-// the median height of the fluid there: a path well inside the fluid region.
+// The grain fluid at the most origins (in a long run every grain may
+// crystallise now and then), of those the one whose height at the first
+// origin is nearest the median height of the fluid there: a path well inside
+// the fluid region. -1 if no grain is ever fluid.
 long pick_path_grain(const std::vector<std::vector<int>>& classes, const Eigen::VectorXd& z0) {
   const long n = z0.size();
-  std::vector<long> always;
-  for (long g = 0; g < n; ++g) {
-    bool fluid = true;
-    for (const auto& row : classes) fluid = fluid && row[static_cast<std::size_t>(g)] == Fluid;
-    if (fluid) always.push_back(g);
-  }
-  if (always.empty()) return -1;
+  std::vector<int> fluid_origins(static_cast<std::size_t>(n), 0);
+  for (const auto& row : classes)
+    for (long g = 0; g < n; ++g) fluid_origins[static_cast<std::size_t>(g)] += row[static_cast<std::size_t>(g)] == Fluid;
+  const int most = n > 0 ? *std::max_element(fluid_origins.begin(), fluid_origins.end()) : 0;
+  if (most == 0) return -1;
+  std::vector<long> best;
+  for (long g = 0; g < n; ++g)
+    if (fluid_origins[static_cast<std::size_t>(g)] == most) best.push_back(g);
   std::vector<double> heights;
-  for (long g : always) heights.push_back(z0[g]);
+  for (long g : best) heights.push_back(z0[g]);
   std::nth_element(heights.begin(), heights.begin() + static_cast<long>(heights.size() / 2), heights.end());
   const double median = heights[heights.size() / 2];
-  return *std::min_element(always.begin(), always.end(),
+  return *std::min_element(best.begin(), best.end(),
                            [&](long a, long b) { return std::abs(z0[a] - median) < std::abs(z0[b] - median); });
 }
 

@@ -30,8 +30,8 @@ ax.set_ylabel("<dZ*^2>")
 if pos:
     ax.legend(loc="upper left", frameon=False)
 ax.set_title("run E: mean square displacement along z")
-if "/path/position" in f:
-    p = f["/path/position"][()]
+p = f["/path/position"][()] if "/path/position" in f else np.empty((0, 3))
+if len(p):  # no path when no grain is ever fluid
     sc = h5run.scene(f)
     ins = style.inset(ax, [0.60, 0.06, 0.37, 0.30])
     ins.plot(p[:, 0], p[:, 2], "k-", lw=0.7)
