@@ -24,14 +24,15 @@ using nlohmann::json;
 
 namespace {
 
-// A few seconds of shear, with a checkpoint every 0.1 s.
+// Several seconds of shear (long enough for eight kills 0.1 to 0.6 s apart
+// on a fast engine), with a checkpoint every 0.1 s.
 json scene(int seed = 5) {
   return {{"name", "faults"}, {"seed", seed},
           {"geometry", {{"kind", "couette"}, {"box", {0.5, 0.5, 0.497}},
                         {"walls", {{"lattice", {10, 10}}, {"speed", 0.994}}}}},
           {"grains", {{"count", 800}, {"solid_fraction", 0.5}}},
           {"collision", {{"restitution", 0.93}}},
-          {"run", {{"end", {{"t_star", 20}}}, {"sample", {{"t_star", 0.01}}}, {"snapshots", {{"t_star", {5, 15}}}},
+          {"run", {{"end", {{"t_star", 60}}}, {"sample", {{"t_star", 0.01}}}, {"snapshots", {{"t_star", {5, 15}}}},
                    {"trajectory", {{"t_star", 0.1}}}, {"checkpoint_seconds", 0.1}}}};
 }
 
