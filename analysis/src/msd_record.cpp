@@ -13,10 +13,8 @@ namespace {
 
 enum Class { Crystal = 0, Fluid = 1 };
 
-// The grain fluid at the most origins (in a long run every grain may
-// crystallise now and then), of those the one whose height at the first
-// origin is nearest the median height of the fluid there: a path well inside
-// the fluid region. -1 if no grain is ever fluid.
+}  // namespace
+
 long pick_path_grain(const std::vector<std::vector<int>>& classes, const Eigen::VectorXd& z0) {
   const long n = z0.size();
   std::vector<int> fluid_origins(static_cast<std::size_t>(n), 0);
@@ -34,8 +32,6 @@ long pick_path_grain(const std::vector<std::vector<int>>& classes, const Eigen::
   return *std::min_element(best.begin(), best.end(),
                            [&](long a, long b) { return std::abs(z0[a] - median) < std::abs(z0[b] - median); });
 }
-
-}  // namespace
 
 MsdSummary measure_msd(const h5::File& run, const OrderAnalysis& analyse, const Scene& scene, const Box& box,
                        double lo, double hi, int origin_count) {

@@ -30,6 +30,13 @@ struct MsdSummary {
 MsdSummary measure_msd(const h5::File& run, const OrderAnalysis& analyse, const Scene& scene, const Box& box,
                        double lo, double hi, int origin_count);
 
+// The grain whose path Fig 10 draws, from classes[origin][grain] (1 fluid,
+// 0 crystalline) and heights z0 at the first origin: the grain fluid at the
+// most origins (in a long run every grain may crystallise now and then), of
+// those the one nearest their median height, so that the path lies well
+// inside the fluid region. -1 if no grain is ever fluid.
+long pick_path_grain(const std::vector<std::vector<int>>& classes, const Eigen::VectorXd& z0);
+
 // /msd/{tau_star, crystal, fluid, ...} and /path/{time, position}.
 void write_msd(const h5::File& f, const MsdSummary& m, const Scene& scene);
 
