@@ -11,11 +11,12 @@ void Neighbourhoods::reset(int particles) {
 }
 
 void Neighbourhoods::unlink(int i) {
-  for (const std::int32_t j : of(i)) {
+  for (const std::int32_t entry : of(i)) {
+    const int j = Near::partner(entry);
     std::int32_t* first = list_.data() + static_cast<std::size_t>(j) * capacity_;
     std::int32_t* last = first + count_[j] - 1;
     for (std::int32_t* p = first; p <= last; ++p)
-      if (*p == i) {
+      if (Near::partner(*p) == i) {
         *p = *last;  // order is irrelevant: swap with the last and shorten
         --count_[j];
         break;

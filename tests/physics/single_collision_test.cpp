@@ -69,3 +69,29 @@ TEST(EngineCollision, GrainOnMovingWallHemisphere) {
   // The momentum the grain took is booked on the bottom wall.
   EXPECT_LT((engine.log.wall_momentum[0] - (Vec3(s.v.col(0)) - Vec3(0, 0, -1))).norm(), 1e-14);
 }
+
+// Two grains closing through the corner of the box, so that each sees the
+// other through an image along x, y and z, and both first leave their
+// neighbourhoods (wrapping into the box) before they are linked: the pair
+// must meet at the time of free flight and exchange velocities (e = 1).
+TEST(EngineCollision, PairThroughTheCornerImageHitsOnTime) {
+  Scene scene = periodic_scene(2, 0.01);
+  World w = make_world(scene);
+  State& s = w.state;
+  const double sigma = s.diameter, gap = 0.3;
+  const double a = gap / std::sqrt(3.0);  // the separation along each side
+  s.r.col(0) = Vec3(0.05, 0.05, 0.05);
+  s.r.col(1) = Vec3(1.05 - a, 1.05 - a, 1.05 - a);
+  s.v.col(0) = Vec3(-0.5, -0.5, -0.5);
+  s.v.col(1) = Vec3(0.5, 0.5, 0.5);
+  Engine<Smooth<ConstantRestitution>> engine(w.geometry, s, {{1.0}});
+  engine.start(0.0);
+  engine.run(kNever, 1, ~0ull);
+  ASSERT_EQ(engine.log.grain_grain, 1u);
+  EXPECT_GE(engine.stats.neighbourhood_updates, 2u);  // both renewed before they met
+  EXPECT_NEAR(engine.now(), (gap - sigma) / std::sqrt(3.0), 1e-13);
+  const double T = engine.now();
+  EXPECT_NEAR(w.geometry.minimum_image(s.position_at(0, T) - s.position_at(1, T)).norm(), sigma, 1e-12);
+  EXPECT_LT((Vec3(s.v.col(0)) - Vec3(0.5, 0.5, 0.5)).norm(), 1e-14);
+  EXPECT_LT((Vec3(s.v.col(1)) - Vec3(-0.5, -0.5, -0.5)).norm(), 1e-14);
+}

@@ -4,6 +4,7 @@
 // collision rule, so a smooth scene runs without a single spin operation.
 // Partners come from neighbourhood lists (neighbourhoods.hpp); the cells are
 // only used to rebuild a particle's list when it leaves its neighbourhood.
+#include <array>
 #include <optional>
 
 #include "granular/cells.hpp"
@@ -95,10 +96,13 @@ class Engine {
   Neighbourhoods near_;
   EventQueue queue_;
   std::vector<Flight> flight_;
-  std::vector<std::int32_t> found_;  // link_near's candidates: at most every particle
+  std::vector<std::int32_t> found_;  // link_near's candidates (list entries): at most every particle
+  std::array<Vec3, 27> image_shift_;  // by image code: the box shift of that image
   double now_ = 0;
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
 };
+
+inline int sign(double x) { return (x > 0) - (x < 0); }
 
 // Cells cover the box and are at least `width` wide; along a walled z they
 // reach half a diameter beyond each wall plane, so the wall hemispheres
@@ -114,6 +118,10 @@ Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::opt
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
   found_.resize(static_cast<std::size_t>(state_.size()));
+  for (int sz = -1; sz <= 1; ++sz)
+    for (int sy = -1; sy <= 1; ++sy)
+      for (int sx = -1; sx <= 1; ++sx)
+        image_shift_[Near::image_code(sx, sy, sz)] = Vec3(sx, sy, sz).cwiseProduct(geometry_.box);
 }
 
 template <class Rule>
@@ -165,10 +173,10 @@ void Engine<Rule>::link_near(int i, bool all) {
     const Vec3 d = ci - near_.centre.col(j) - shift;
     // A hair wider than the neighbourhoods, against round-off in the exit times. Noted without a
     // branch (about one candidate in six overlaps, at random), linked afterwards.
-    found_[n] = j;
+    found_[n] = Near::pack(j, Near::image_code(sign(shift.x()), sign(shift.y()), sign(shift.z())));
     n += d.squaredNorm() < reach * reach * (1 + 1e-9);
   });
-  for (int k = 0; k < n; ++k) near_.link(i, found_[k]);
+  for (int k = 0; k < n; ++k) near_.link(i, Near::partner(found_[k]), Near::image(found_[k]));
 }
 
 template <class Rule>
@@ -212,10 +220,11 @@ void Engine<Rule>::predict(int i) {
     if (t < best.time) best = Event{t, down ? 0 : 1, 0, EventKind::Plane};
   }
   const double sigma2 = sigma * sigma;
-  for (const int j : near_.of(i)) {
+  for (const std::int32_t entry : near_.of(i)) {
+    const int j = Near::partner(entry);
     const Flight& f = flight_[j];
     const Vec3 dv = vi - f.v;
-    const Vec3 dr = geometry_.minimum_image(ri - f.r - f.v * (now_ - f.t));
+    const Vec3 dr = ri - f.r - f.v * (now_ - f.t) - image_shift_[Near::image(entry)];
     double t;
     if (growth_ == 0) {  // pair_time without growth, with two early exits
       const double b = dr.dot(dv);

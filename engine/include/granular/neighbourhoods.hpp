@@ -7,6 +7,11 @@
 // neighbourhoods overlap its own: about a third of a 27-cell stencil. The
 // lists are a function of the centres and reaches alone (their order never
 // decides anything), so a checkpoint stores only those two.
+//
+// An entry also names the periodic image of the partner that i sees. Positions
+// wrap into the box only at a particle's own update, so between the updates
+// of i and j the image that linked them is the right one: predictions need no
+// minimum-image search.
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -20,6 +25,17 @@ namespace granular {
 // skin means fewer updates but more partners per prediction.
 constexpr double kDefaultSkin = 0.3;
 
+// One list entry: the partner's index and which image of it (a code of the
+// box shift (sx, sy, sz), each in {-1, 0, 1}).
+struct Near {
+  static constexpr int kImageBits = 5;
+  static std::int32_t pack(int j, int image) { return (j << kImageBits) | image; }
+  static int partner(std::int32_t entry) { return entry >> kImageBits; }
+  static int image(std::int32_t entry) { return entry & ((1 << kImageBits) - 1); }
+  static int image_code(int sx, int sy, int sz) { return (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1); }
+  static int opposite(int code) { return 26 - code; }  // the code of (-sx, -sy, -sz)
+};
+
 class Neighbourhoods {
  public:
   // Room for `particles`, every list empty.
@@ -32,19 +48,19 @@ class Neighbourhoods {
   std::span<const std::int32_t> of(int i) const {
     return {list_.data() + static_cast<std::size_t>(i) * capacity_, static_cast<std::size_t>(count_[i])};
   }
-  // Makes i and j neighbours of each other.
-  void link(int i, int j) {
-    push(i, j);
-    push(j, i);
+  // Makes i and j neighbours of each other, i seeing j through `image`.
+  void link(int i, int j, int image) {
+    push(i, Near::pack(j, image));
+    push(j, Near::pack(i, Near::opposite(image)));
   }
   // Takes i out of every list, its own included.
   void unlink(int i);
   std::size_t bytes() const;
 
  private:
-  void push(int i, int j) {
+  void push(int i, std::int32_t entry) {
     if (count_[i] == capacity_) grow();
-    list_[static_cast<std::size_t>(i) * capacity_ + count_[i]++] = j;
+    list_[static_cast<std::size_t>(i) * capacity_ + count_[i]++] = entry;
   }
   void grow();
 
