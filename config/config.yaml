@@ -89,10 +89,12 @@ tradeoff:
         tc: [1.0e-5]
         reference: {size: 2.0, t_star: 25, seeds: [1]}
       E:
+        # Run E's own window starts at t* 20 (its PDF after the crystal
+        # formed): the sweep runs 25 and 50 t*, transient 10 to 30.
         seeds: [1, 2]
         size: [0.5, 1.0]
-        t_star: [0.1, 0.25]
-        base: {size: 1.0, t_star: 0.25, transient: 0.05, sample: 0.001}
-        transient: [0.1]
-        sample: [0.002]
-        reference: {size: 2.0, t_star: 0.25, seeds: [1]}
+        t_star: [25, 50]
+        base: {size: 1.0, t_star: 50, transient: 20, sample: 0.005}
+        transient: [10, 30]
+        sample: [0.02]
+        reference: {size: 2.0, t_star: 50, seeds: [1]}
