@@ -44,4 +44,24 @@ void CellGrid::remove(int i) {
   next_[i] = prev_[i] = cell_[i] = -1;
 }
 
+int CellGrid::around(int c, std::array<Around, 27>& out) const {
+  // Where a neighbour cell wraps around a periodic side, its particles are
+  // seen through the image one box length away: r_j + shift.
+  const auto k = coords(c);
+  std::array<int, 3> at{}, side{};
+  Vec3 shift;
+  int m = 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    if (!neighbour(2, k[2] + dz, at[2], shift[2], side[2])) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      if (!neighbour(1, k[1] + dy, at[1], shift[1], side[1])) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!neighbour(0, k[0] + dx, at[0], shift[0], side[0])) continue;
+        out[m++] = Around{index(at[0], at[1], at[2]), image_code(side[0], side[1], side[2]), shift};
+      }
+    }
+  }
+  return m;
+}
+
 }  // namespace granular

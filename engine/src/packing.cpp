@@ -72,7 +72,7 @@ double largest_overlap(const World& world, double sigma, double T) {
   for (int i = 0; i < s.size(); ++i) cells.insert(i, cells.locate(s.position_at(i, T)));
   double worst = 0;
   for (int i = 0; i < s.grains; ++i) {
-    cells.for_neighbours(cells.cell_of(i), [&](int j, const Vec3&) {
+    cells.for_neighbours(cells.cell_of(i), [&](int j, const Vec3&, int) {
       if (j == i || (j < s.grains && j < i)) return;
       const double d = g.minimum_image(s.position_at(i, T) - s.position_at(j, T)).norm();
       worst = std::max(worst, (sigma - d) / sigma);

@@ -42,7 +42,7 @@ TEST(Neighbourhoods, EntriesNameTheNearestImageInBothListsAfterWrapping) {
         if (Near::partner(e) == i) back += Near::image(e) == Near::opposite(Near::image(entry)) ? 1 : 100;
       EXPECT_EQ(back, 1) << j << " does not list " << i << " once, through the opposite image";
       ++entries;
-      across += Near::image(entry) != Near::image_code(0, 0, 0);
+      across += Near::image(entry) != image_code(0, 0, 0);
     }
   EXPECT_GT(across, entries / 20);  // the test saw pairs across the box sides
 }
@@ -51,11 +51,11 @@ TEST(Neighbourhoods, ImageCodesRoundTrip) {
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
       for (int sx = -1; sx <= 1; ++sx) {
-        const int code = Near::image_code(sx, sy, sz);
+        const int code = image_code(sx, sy, sz);
         const std::int32_t entry = Near::pack(123456, code);
         EXPECT_EQ(Near::partner(entry), 123456);
         EXPECT_EQ(Near::image(entry), code);
-        EXPECT_EQ(Near::opposite(code), Near::image_code(-sx, -sy, -sz));
+        EXPECT_EQ(Near::opposite(code), image_code(-sx, -sy, -sz));
         EXPECT_EQ(image_shift(code, Vec3(1, 2, 3)), Vec3(sx, 2 * sy, 3 * sz));
       }
 }

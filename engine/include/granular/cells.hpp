@@ -32,9 +32,23 @@ class CellGrid {
   void remove(int i);
   void move(int i, int c) { remove(i); insert(i, c); }
 
-  // Calls f(j, shift) for every particle j in the 27 cells around cell c.
+  // One cell around another: its index, and the image its particles are seen
+  // through from there (the box shift, and its image_code of geometry.hpp).
+  struct Around {
+    int cell, image;
+    Vec3 shift;
+  };
+  // The cells around cell c (27, fewer along a wall): fills `out`, returns how many.
+  int around(int c, std::array<Around, 27>& out) const;
+
+  // Calls f(j, shift, image) for every particle j in the cells around cell c.
   template <class F>
-  void for_neighbours(int c, F&& f) const;
+  void for_neighbours(int c, F&& f) const {
+    std::array<Around, 27> cells;
+    const int m = around(c, cells);
+    for (int k = 0; k < m; ++k)
+      for (int j = head_[cells[k].cell]; j >= 0; j = next_[j]) f(j, cells[k].shift, cells[k].image);
+  }
 
   // The raw lists (Engine::bytes counts them). Their order decides nothing:
   // neighbourhood lists break ties by index.
@@ -42,11 +56,13 @@ class CellGrid {
 
  private:
   // Cell index k along side d, wrapped if periodic: false if off the grid.
-  bool neighbour(int d, int k, int& wrapped, double& shift) const {
+  bool neighbour(int d, int k, int& wrapped, double& shift, int& side) const {
     shift = 0;
+    side = 0;
     if (k < 0 || k >= n_[d]) {
       if (!periodic_[d]) return false;
-      shift = k < 0 ? -extent_[d] : extent_[d];
+      side = k < 0 ? -1 : 1;
+      shift = side * extent_[d];
       k = (k + n_[d]) % n_[d];
     }
     wrapped = k;
@@ -57,24 +73,5 @@ class CellGrid {
   std::array<bool, 3> periodic_{true, true, true};
   Vec3 lo_ = Vec3::Zero(), extent_ = Vec3::Ones(), width_ = Vec3::Ones();
 };
-
-template <class F>
-void CellGrid::for_neighbours(int c, F&& f) const {
-  // Where a neighbour cell wraps around a periodic side, its particles are
-  // seen through the image one box length away: f(j, shift) gets r_j + shift.
-  const auto k = coords(c);
-  std::array<int, 3> at{};
-  Vec3 shift;
-  for (int dz = -1; dz <= 1; ++dz) {
-    if (!neighbour(2, k[2] + dz, at[2], shift[2])) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      if (!neighbour(1, k[1] + dy, at[1], shift[1])) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!neighbour(0, k[0] + dx, at[0], shift[0])) continue;
-        for (int j = head_[index(at[0], at[1], at[2])]; j >= 0; j = next_[j]) f(j, shift);
-      }
-    }
-  }
-}
 
 }  // namespace granular

@@ -49,7 +49,7 @@ class Engine {
   // Memory of the engine's own arrays (cells, lists, queue, flight copies).
   std::size_t bytes() const {
     return sizeof(std::int32_t) * (cells_.head_.size() + 3 * cells_.next_.size()) + near_.bytes() +
-           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(std::int32_t) * found_.size();
+           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(Sphere) * sphere_.size() + sizeof(std::int32_t) * found_.size();
   }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events);
@@ -72,6 +72,12 @@ class Engine {
     std::uint32_t counter;
   };
   void mirror(int i) { flight_[i] = Flight{state_.r.col(i), state_.t[i], state_.v.col(i), state_.counter[i]}; }
+  // A neighbourhood in one half cache line, for the scans of link_near: a copy of near_.
+  struct alignas(32) Sphere {
+    Vec3 centre;
+    double reach;
+  };
+  std::vector<Sphere> sphere_;
   void predict(int i);
   void process(int i, const Event& e);
   // i left its neighbourhood: a new one around where it is now.
@@ -102,8 +108,6 @@ class Engine {
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
 };
 
-inline int sign(double x) { return (x > 0) - (x < 0); }
-
 // Cells cover the box and are at least `width` wide; along a walled z they
 // reach half a diameter beyond each wall plane, so the wall hemispheres
 // (centres in the planes) are inside.
@@ -117,11 +121,12 @@ Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::opt
   near_.reset(state_.size());
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
+  sphere_.resize(static_cast<std::size_t>(state_.size()));
   found_.resize(static_cast<std::size_t>(state_.size()));
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
       for (int sx = -1; sx <= 1; ++sx)
-        image_shift_[Near::image_code(sx, sy, sz)] = Vec3(sx, sy, sz).cwiseProduct(geometry_.box);
+        image_shift_[image_code(sx, sy, sz)] = Vec3(sx, sy, sz).cwiseProduct(geometry_.box);
 }
 
 template <class Rule>
@@ -152,6 +157,7 @@ void Engine<Rule>::restore(double now, const Eigen::Matrix3Xd& centre, const Eig
   for (int i = 0; i < state_.size(); ++i) mirror(i);
   if (&centre != &near_.centre) near_.centre = centre;
   if (&reach != &near_.reach) near_.reach = reach;
+  for (int i = 0; i < state_.size(); ++i) sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
   cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
   near_.clear_lists();
   for (int i = 0; i < state_.size(); ++i) cells_.insert(i, cells_.locate(near_.centre.col(i)));
@@ -163,20 +169,32 @@ void Engine<Rule>::restore(double now, const Eigen::Matrix3Xd& centre, const Eig
 // `all` false only with those of higher index (building every list at once).
 template <class Rule>
 void Engine<Rule>::link_near(int i, bool all) {
-  const Vec3 ci = near_.centre.col(i);
+  std::array<CellGrid::Around, 27> around;
+  const int cells = cells_.around(cells_.cell_of(i), around);
+  // Plain pointers and locals: the scan is a third of the run time, and the compiler cannot keep
+  // members in registers across the stores to found_.
+  const Sphere* sphere = sphere_.data();
+  const std::int32_t* next = cells_.next_.data();
+  std::int32_t* const first = found_.data();
+  std::int32_t* out = first;
   const double ri = near_.reach[i];
+  const int lowest = all ? 0 : i + 1, grains = state_.grains;
   const bool wall_i = state_.is_wall(i);
-  int n = 0;
-  cells_.for_neighbours(cells_.cell_of(i), [&](int j, const Vec3& shift) {
-    if (j == i || (!all && j < i) || (wall_i && state_.is_wall(j))) return;
-    const double reach = ri + near_.reach[j];
-    const Vec3 d = ci - near_.centre.col(j) - shift;
-    // A hair wider than the neighbourhoods, against round-off in the exit times. Noted without a
-    // branch (about one candidate in six overlaps, at random), linked afterwards.
-    found_[n] = Near::pack(j, Near::image_code(sign(shift.x()), sign(shift.y()), sign(shift.z())));
-    n += d.squaredNorm() < reach * reach * (1 + 1e-9);
-  });
-  for (int k = 0; k < n; ++k) near_.link(i, Near::partner(found_[k]), Near::image(found_[k]));
+  for (int k = 0; k < cells; ++k) {
+    const Vec3 c = near_.centre.col(i) - around[k].shift;
+    const int image = around[k].image;
+    for (int j = cells_.head_[around[k].cell]; j >= 0; j = next[j]) {
+      const Sphere& n = sphere[j];
+      const double dx = c.x() - n.centre.x(), dy = c.y() - n.centre.y(), dz = c.z() - n.centre.z();
+      const double r = ri + n.reach;
+      // A hair wider than the neighbourhoods, against round-off in the exit times. Noted without a
+      // branch (about one candidate in six overlaps, at random), linked afterwards.
+      *out = Near::pack(j, image);
+      out += (dx * dx + dy * dy + dz * dz < r * r * (1 + 1e-9)) & (j != i) & (j >= lowest) &
+             !(wall_i & (j >= grains));
+    }
+  }
+  for (const std::int32_t* p = first; p < out; ++p) near_.link(i, Near::partner(*p), Near::image(*p));
 }
 
 template <class Rule>
@@ -187,6 +205,7 @@ void Engine<Rule>::renew(int i) {
   near_.unlink(i);
   near_.centre.col(i) = state_.r.col(i);
   near_.reach[i] = 0.5 * (contact_distance() + skin_);
+  sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
   cells_.move(i, cells_.locate(near_.centre.col(i)));
   link_near(i, true);
   predict(i);
@@ -229,9 +248,10 @@ void Engine<Rule>::predict(int i) {
     if (growth_ == 0) {  // pair_time without growth, with two early exits
       const double b = dr.dot(dv);
       const double C = dr.squaredNorm() - sigma2;
-      // Receding (half of all candidates), or t >= C / -2b cannot beat the best: no root needed. One
-      // well-predicted branch for both, not an unpredictable one on the sign of b.
-      if ((b >= 0) | (C > -2 * b * (best.time - now_))) continue;
+      // Receding (b >= 0, half of all candidates, at random), or t >= C / -2b cannot beat the best
+      // (C + 2 b dt > 0): no root needed. Both in one comparison, for one well-predicted branch
+      // (a `|` of the two comparisons compiles to two branches, the first a coin toss).
+      if (std::max(b, C + 2 * b * (best.time - now_)) >= 0) continue;
       const double disc = b * b - dv.squaredNorm() * C;
       if (disc <= 0) continue;
       t = now_ + std::max(0.0, C / (-b + std::sqrt(disc)));

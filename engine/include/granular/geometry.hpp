@@ -7,6 +7,10 @@
 
 namespace granular {
 
+// A periodic image as one small number: the box shift (sx, sy, sz), each
+// in {-1, 0, 1}, coded 0 to 26; 26 - code is the opposite shift.
+inline int image_code(int sx, int sy, int sz) { return (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1); }
+
 struct Geometry {
   Vec3 box{1, 1, 1};
   std::array<bool, 3> periodic{true, true, true};

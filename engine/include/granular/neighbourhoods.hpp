@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "granular/geometry.hpp"
 #include "granular/state.hpp"
 
 namespace granular {
@@ -25,14 +26,12 @@ namespace granular {
 // skin means fewer updates but more partners per prediction.
 constexpr double kDefaultSkin = 0.3;
 
-// One list entry: the partner's index and which image of it (a code of the
-// box shift (sx, sy, sz), each in {-1, 0, 1}).
+// One list entry: the partner's index and which image of it (image_code).
 struct Near {
   static constexpr int kImageBits = 5;
   static std::int32_t pack(int j, int image) { return (j << kImageBits) | image; }
   static int partner(std::int32_t entry) { return entry >> kImageBits; }
   static int image(std::int32_t entry) { return entry & ((1 << kImageBits) - 1); }
-  static int image_code(int sx, int sy, int sz) { return (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1); }
   static int opposite(int code) { return 26 - code; }  // the code of (-sx, -sy, -sz)
 };
 
