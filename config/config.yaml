@@ -74,9 +74,10 @@ tradeoff:
     # Not in the paper report by default (make paper stays about an hour):
     # run it with `snakemake --cores 2 tradeoff --config profile=paper`, or
     # set report: true to make the report wait for it.
-    # About 2 CPU-hours (docs/WORKFLOW.md): run B's first t* is most of each
-    # run's cost (the packing relaxes under shear: about 1e8 collisions at
-    # 4296 grains), run E costs about 1e5 collisions per grain per s.
+    # Run E's half: 0.65 CPU-hours (session 4, docs/RESULTS.md). Run B's
+    # first t* is most of each run's cost (the packing relaxes under shear:
+    # about 1e8 collisions at 4296 grains, but about 8e8 a t* for the first
+    # t* at 17184 grains, whose reference run takes several CPU-hours).
     report: false
     runs:
       B:
