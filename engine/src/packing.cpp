@@ -4,7 +4,6 @@
 
 #include "granular/engine.hpp"
 #include "granular/error.hpp"
-#include "granular/spatial_order.hpp"
 
 namespace granular {
 
@@ -58,7 +57,6 @@ PackingReport compress(const Scene& scene, World& world, const std::function<voi
   for (int i = 0; i < s.size(); ++i) s.r.col(i) = s.position_at(i, t_end);
   s.t.setZero();
   s.v.leftCols(s.grains).setZero();
-  order_by_space(world, sigma);
   report.collisions = engine.log.collisions();
   report.largest_overlap = largest_overlap(world, sigma, 0.0);
   set_wall_motion(scene, world, true);
