@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -18,10 +19,15 @@ Progress::Progress(std::string label, double end_value, std::uint64_t end_collis
 
 std::string format_duration(double s) {
   if (!std::isfinite(s)) return "?";
+  // Round to the unit shown first, so 6839.7 s reads 1h54m, never 113m60s.
   char buffer[64];
-  if (s < 120) std::snprintf(buffer, sizeof buffer, "%.0fs", s);
-  else if (s < 7200) std::snprintf(buffer, sizeof buffer, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
-  else std::snprintf(buffer, sizeof buffer, "%.0fh%02.0fm", std::floor(s / 3600), std::fmod(s / 60, 60));
+  const long seconds = std::lround(std::max(s, 0.0));
+  if (seconds < 120) std::snprintf(buffer, sizeof buffer, "%lds", seconds);
+  else if (seconds < 7200) std::snprintf(buffer, sizeof buffer, "%ldm%02lds", seconds / 60, seconds % 60);
+  else {
+    const long minutes = std::lround(s / 60);
+    std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", minutes / 60, minutes % 60);
+  }
   return buffer;
 }
 
