@@ -74,10 +74,10 @@ tradeoff:
     # Not in the paper report by default (make paper stays about an hour):
     # run it with `snakemake --cores 2 tradeoff --config profile=paper`, or
     # set report: true to make the report wait for it.
-    # Run E's half: 0.65 CPU-hours (session 4, docs/RESULTS.md). Run B's
-    # first t* is most of each run's cost (the packing relaxes under shear:
-    # about 1e8 collisions at 4296 grains, but about 8e8 a t* for the first
-    # t* at 17184 grains, whose reference run takes several CPU-hours).
+    # 1.4 CPU-hours in all (docs/RESULTS.md): run E's half 0.65, run B's
+    # 0.75. Run B's first t* is most of each of its runs' cost (the packing
+    # relaxes under shear: 7e8 of the reference's 1e9 collisions, 12 CPU
+    # minutes at 17184 grains).
     report: false
     runs:
       B:
