@@ -15,9 +15,12 @@ CellGrid::CellGrid(const Vec3& lo, const Vec3& extent, const std::array<bool, 3>
     if (periodic[d] && n_[d] < 3) throw std::invalid_argument("periodic side shorter than three contact distances");
     width_[d] = extent[d] / n_[d];
   }
-  head_.assign(static_cast<std::size_t>(cells()), -1);
-  next_.assign(static_cast<std::size_t>(particles), -1);
-  prev_.assign(static_cast<std::size_t>(particles), -1);
+  // Eight slots: a cell holds two or three grains in a dense shear flow, and
+  // at most nine hard spheres fit in a cube of 1.3 diameters; grow() covers the rest.
+  capacity_ = 8;
+  member_.assign(static_cast<std::size_t>(cells()) * capacity_, -1);
+  size_.assign(static_cast<std::size_t>(cells()), 0);
+  slot_.assign(static_cast<std::size_t>(particles), -1);
   cell_.assign(static_cast<std::size_t>(particles), -1);
 }
 
@@ -29,19 +32,29 @@ int CellGrid::locate(const Vec3& p) const {
 }
 
 void CellGrid::insert(int i, int c) {
-  prev_[i] = -1;
-  next_[i] = head_[c];
-  if (head_[c] >= 0) prev_[head_[c]] = i;
-  head_[c] = i;
+  if (size_[c] == capacity_) grow();
+  slot_[i] = size_[c]++;
+  member_[static_cast<std::size_t>(c) * capacity_ + slot_[i]] = i;
   cell_[i] = c;
 }
 
 void CellGrid::remove(int i) {
+  // The cell's last member takes i's slot.
   const int c = cell_[i];
-  if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-  else head_[c] = next_[i];
-  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
-  next_[i] = prev_[i] = cell_[i] = -1;
+  std::int32_t* first = member_.data() + static_cast<std::size_t>(c) * capacity_;
+  const int last = first[--size_[c]];
+  first[slot_[i]] = last;
+  slot_[last] = slot_[i];
+  slot_[i] = cell_[i] = -1;
+}
+
+void CellGrid::grow() {
+  const int wider = capacity_ + 4;
+  std::vector<std::int32_t> member(size_.size() * static_cast<std::size_t>(wider), -1);
+  for (std::size_t c = 0; c < size_.size(); ++c)
+    std::copy_n(member_.begin() + c * capacity_, size_[c], member.begin() + c * wider);
+  member_ = std::move(member);
+  capacity_ = wider;
 }
 
 int CellGrid::around(int c, std::array<Around, 27>& out) const {

@@ -1,41 +1,50 @@
 #include "granular/neighbourhoods.hpp"
 
+#include <algorithm>
+
 namespace granular {
 
 void Neighbourhoods::reset(int particles) {
   centre.setZero(3, particles);
   reach.setZero(particles);
-  capacity_ = 16;  // grows on demand; a dense packing needs about 14 with a 0.1 skin
-  list_.assign(static_cast<std::size_t>(particles) * capacity_, -1);
-  count_.assign(static_cast<std::size_t>(particles), 0);
+  // Grows on demand: a dense packing has about 14 partners with a 0.3 skin.
+  stride_ = kSlots;
+  list_.assign(static_cast<std::size_t>(particles) * stride_, 0);
+}
+
+void Neighbourhoods::clear_lists() {
+  for (int i = 0; i < reach.size(); ++i) block(i)[0] = 0;
 }
 
 void Neighbourhoods::unlink(int i) {
   for (const std::int32_t entry : of(i)) {
-    const int j = Near::partner(entry);
-    std::int32_t* first = list_.data() + static_cast<std::size_t>(j) * capacity_;
-    std::int32_t* last = first + count_[j] - 1;
-    for (std::int32_t* p = first; p <= last; ++p)
+    std::int32_t* b = block(Near::partner(entry));
+    std::int32_t* last = b + b[0];
+    for (std::int32_t* p = b + 1; p <= last; ++p)
       if (Near::partner(*p) == i) {
         *p = *last;  // order is irrelevant: swap with the last and shorten
-        --count_[j];
+        --b[0];
         break;
       }
   }
-  count_[i] = 0;
+  block(i)[0] = 0;
 }
 
 void Neighbourhoods::grow() {
-  const int wider = capacity_ + 8;  // a little at a time: memory per grain matters at large N
-  std::vector<std::int32_t> list(count_.size() * static_cast<std::size_t>(wider), -1);
-  for (std::size_t i = 0; i < count_.size(); ++i)
-    for (int k = 0; k < count_[i]; ++k) list[i * wider + k] = list_[i * capacity_ + k];
+  // A line at a time: memory per grain matters at large N.
+  const int wider = stride_ + kSlots;
+  const std::size_t n = list_.size() / static_cast<std::size_t>(stride_);
+  decltype(list_) list(n * wider, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t* from = block(static_cast<int>(i));
+    std::copy_n(from, 1 + from[0], list.data() + i * wider);
+  }
   list_ = std::move(list);
-  capacity_ = wider;
+  stride_ = wider;
 }
 
 std::size_t Neighbourhoods::bytes() const {
-  return sizeof(double) * (centre.size() + reach.size()) + sizeof(std::int32_t) * (list_.size() + count_.size());
+  return sizeof(double) * (centre.size() + reach.size()) + sizeof(std::int32_t) * list_.size();
 }
 
 }  // namespace granular

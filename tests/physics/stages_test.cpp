@@ -106,8 +106,9 @@ TEST(Stages, BadScenesAreRefusedWithExitTwoAndNoOutput) {
 TEST(Stages, SameSeedSameBitsAndResumeEqualsUninterrupted) {
   fs::path dir = scratch("bits");
   json j = couette();
-  // Long enough that the second SIGINT, 1.5 s into a resumed run, comes before its end.
-  j["run"]["end"] = {{"t_star", 20}};
+  // Long enough (4.7 CPU s on this machine) that both SIGINTs, 1 s into a run each, come before
+  // its end, with room for an engine twice as fast (at 20 t* and 1.5 s they raced with the end).
+  j["run"]["end"] = {{"t_star", 30}};
   j["run"]["checkpoint_seconds"] = 0.2;
   fs::path scene = write_scene(dir, j);
   const std::string s = scene.string(), d = dir.string();
@@ -119,10 +120,10 @@ TEST(Stages, SameSeedSameBitsAndResumeEqualsUninterrupted) {
   EXPECT_TRUE(same_results(dir / "a.run.h5", dir / "b.run.h5"));
   // Stopped twice by SIGINT, resumed each time.
   const std::string resume = kBin + "/shear --config " + s + " --in " + d + "/a.init.h5 --out " + d + "/c.run.h5 --resume";
-  EXPECT_EQ(run("timeout --preserve-status -s INT 1.5 " + resume + " 2>/dev/null"), 130);
+  EXPECT_EQ(run("timeout --preserve-status -s INT 1 " + resume + " 2>/dev/null"), 130);
   EXPECT_FALSE(fs::exists(dir / "c.run.h5"));
   EXPECT_TRUE(fs::exists(dir / "c.run.h5.checkpoint"));
-  EXPECT_EQ(run("timeout --preserve-status -s INT 1.5 " + resume + " 2>/dev/null"), 130);
+  EXPECT_EQ(run("timeout --preserve-status -s INT 1 " + resume + " 2>/dev/null"), 130);
   ASSERT_EQ(run(resume + " 2>/dev/null"), 0);
   EXPECT_FALSE(fs::exists(dir / "c.run.h5.checkpoint"));
   EXPECT_TRUE(same_results(dir / "a.run.h5", dir / "c.run.h5"));

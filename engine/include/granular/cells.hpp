@@ -1,9 +1,12 @@
 #pragma once
-// Cell list: a grid of cells at least one contact distance wide, each a
-// doubly linked list of its particles, so that a particle's partners are in
-// the 27 cells around it and moving between cells is O(1).
+// Cell list: a grid of cells at least one contact distance wide, so that a
+// particle's partners are in the 27 cells around it. Each cell keeps its
+// particles' indices side by side in a fixed number of slots (more when a
+// cell fills), so a scan loads a cell's members at once, not one dependent
+// load per member as a linked list would; moving between cells is O(1).
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "granular/geometry.hpp"
@@ -19,8 +22,10 @@ class CellGrid {
   int count(int d) const { return n_[d]; }
   int cells() const { return n_[0] * n_[1] * n_[2]; }
   int cell_of(int i) const { return cell_[i]; }
-  int head(int c) const { return head_[c]; }
-  int next(int i) const { return next_[i]; }
+  // The particles in cell c, in no particular order.
+  std::span<const std::int32_t> members(int c) const {
+    return {member_.data() + static_cast<std::size_t>(c) * capacity_, static_cast<std::size_t>(size_[c])};
+  }
   std::array<int, 3> coords(int c) const { return {c % n_[0], (c / n_[0]) % n_[1], c / (n_[0] * n_[1])}; }
   int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
   // Cell containing a position (clamped to the grid).
@@ -47,14 +52,18 @@ class CellGrid {
     std::array<Around, 27> cells;
     const int m = around(c, cells);
     for (int k = 0; k < m; ++k)
-      for (int j = head_[cells[k].cell]; j >= 0; j = next_[j]) f(j, cells[k].shift, cells[k].image);
+      for (const std::int32_t j : members(cells[k].cell)) f(j, cells[k].shift, cells[k].image);
   }
 
-  // The raw lists (Engine::bytes counts them). Their order decides nothing:
-  // neighbourhood lists break ties by index.
-  std::vector<std::int32_t> head_, next_, prev_, cell_;
+  // Memory of the grid's arrays. The order of a cell's members decides
+  // nothing: neighbourhood lists break ties by index.
+  std::size_t bytes() const {
+    return sizeof(std::int32_t) * (member_.size() + size_.size() + slot_.size() + cell_.size());
+  }
 
  private:
+  void grow();
+
   // Cell index k along side d, wrapped if periodic: false if off the grid.
   bool neighbour(int d, int k, int& wrapped, double& shift, int& side) const {
     shift = 0;
@@ -72,6 +81,11 @@ class CellGrid {
   std::array<int, 3> n_{1, 1, 1};
   std::array<bool, 3> periodic_{true, true, true};
   Vec3 lo_ = Vec3::Zero(), extent_ = Vec3::Ones(), width_ = Vec3::Ones();
+  int capacity_ = 0;                  // slots per cell
+  std::vector<std::int32_t> member_;  // cell c's members in slots [c capacity_, c capacity_ + size_[c])
+  std::vector<std::int32_t> size_;    // members per cell
+  std::vector<std::int32_t> slot_;    // per particle: its slot in its cell
+  std::vector<std::int32_t> cell_;    // per particle: its cell, or -1
 };
 
 }  // namespace granular

@@ -4,6 +4,9 @@
 // collision rule, so a smooth scene runs without a single spin operation.
 // Partners come from neighbourhood lists (neighbourhoods.hpp); the cells are
 // only used to rebuild a particle's list when it leaves its neighbourhood.
+// During run() the engine works on its own copy of positions, times,
+// velocities and counters, one cache line a particle, and writes the state
+// back when run() returns: between calls, state() is the truth.
 #include <array>
 #include <optional>
 
@@ -35,7 +38,11 @@ class Engine {
   void set_growth(double sigma, double rate);
   // Processes events up to time `until` (then now() == until), or until the
   // collision count reaches `max_collisions`, or `max_events` were processed.
-  StopReason run(double until, std::uint64_t max_collisions, std::uint64_t max_events);
+  StopReason run(double until, std::uint64_t max_collisions, std::uint64_t max_events) {
+    const StopReason reason = process_events(until, max_collisions, max_events);
+    store();
+    return reason;
+  }
   // Scales grain velocities (and spins) by `factor` at the current time.
   void rescale(double factor);
 
@@ -48,7 +55,7 @@ class Engine {
   const Rule& rule() const { return rule_; }
   // Memory of the engine's own arrays (cells, lists, queue, flight copies).
   std::size_t bytes() const {
-    return sizeof(std::int32_t) * (cells_.head_.size() + 3 * cells_.next_.size()) + near_.bytes() +
+    return cells_.bytes() + near_.bytes() +
            queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(Sphere) * sphere_.size() + sizeof(std::int32_t) * found_.size();
   }
   // Checkpoints restore these exactly; the lists and cells follow from them.
@@ -58,26 +65,36 @@ class Engine {
   EngineStats stats;
 
  private:
-  void sync(int i) {
-    state_.r.col(i) += state_.v.col(i) * (now_ - state_.t[i]);
-    state_.t[i] = now_;
-    mirror(i);
-  }
-  // What a prediction reads of a partner, in one cache line: a copy of the
-  // state, refreshed at every change of particle i.
+  // What an event reads and changes of a particle, in one cache line: the
+  // state itself while run() goes on (state_ is written back at its end).
   struct alignas(64) Flight {
     Vec3 r;
     double t;
     Vec3 v;
     std::uint32_t counter;
   };
-  void mirror(int i) { flight_[i] = Flight{state_.r.col(i), state_.t[i], state_.v.col(i), state_.counter[i]}; }
+  void sync(int i) {
+    Flight& f = flight_[i];
+    f.r += f.v * (now_ - f.t);
+    f.t = now_;
+  }
+  void load(int i) { flight_[i] = Flight{state_.r.col(i), state_.t[i], state_.v.col(i), state_.counter[i]}; }
+  void store() {
+    for (int i = 0; i < state_.size(); ++i) {
+      const Flight& f = flight_[i];
+      state_.r.col(i) = f.r;
+      state_.t[i] = f.t;
+      state_.v.col(i) = f.v;
+      state_.counter[i] = f.counter;
+    }
+  }
   // A neighbourhood in one half cache line, for the scans of link_near: a copy of near_.
   struct alignas(32) Sphere {
     Vec3 centre;
     double reach;
   };
   std::vector<Sphere> sphere_;
+  StopReason process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events);
   void predict(int i);
   void process(int i, const Event& e);
   // i left its neighbourhood: a new one around where it is now.
@@ -89,7 +106,7 @@ class Engine {
     if (now_ >= log.free_times_from && state_.last_collision[a] > -kNever)
       log.free_times.add(now_ - state_.last_collision[a]);
     state_.last_collision[a] = now_;
-    ++state_.counter[a];
+    ++flight_[a].counter;
   }
   bool tc_elastic(int a) const { return tc_ && now_ - state_.last_collision[a] < *tc_; }
 
@@ -141,7 +158,8 @@ void Engine<Rule>::start(double T) {
   now_ = T;
   sigma_time_ = T;
   for (int i = 0; i < state_.size(); ++i) {
-    sync(i);
+    state_.r.col(i) += state_.v.col(i) * (T - state_.t[i]);
+    state_.t[i] = T;
     geometry_.wrap(state_.r.col(i), state_.image.col(i));
     near_.centre.col(i) = state_.r.col(i);
     near_.reach[i] = 0.5 * (contact_distance() + skin_);
@@ -154,7 +172,7 @@ template <class Rule>
 void Engine<Rule>::restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach,
                            std::vector<Event> events) {
   now_ = now;
-  for (int i = 0; i < state_.size(); ++i) mirror(i);
+  for (int i = 0; i < state_.size(); ++i) load(i);
   if (&centre != &near_.centre) near_.centre = centre;
   if (&reach != &near_.reach) near_.reach = reach;
   for (int i = 0; i < state_.size(); ++i) sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
@@ -174,7 +192,6 @@ void Engine<Rule>::link_near(int i, bool all) {
   // Plain pointers and locals: the scan is a third of the run time, and the compiler cannot keep
   // members in registers across the stores to found_.
   const Sphere* sphere = sphere_.data();
-  const std::int32_t* next = cells_.next_.data();
   std::int32_t* const first = found_.data();
   std::int32_t* out = first;
   const double ri = near_.reach[i];
@@ -183,7 +200,7 @@ void Engine<Rule>::link_near(int i, bool all) {
   for (int k = 0; k < cells; ++k) {
     const Vec3 c = near_.centre.col(i) - around[k].shift;
     const int image = around[k].image;
-    for (int j = cells_.head_[around[k].cell]; j >= 0; j = next[j]) {
+    for (const std::int32_t j : cells_.members(around[k].cell)) {
       const Sphere& n = sphere[j];
       const double dx = c.x() - n.centre.x(), dy = c.y() - n.centre.y(), dz = c.z() - n.centre.z();
       const double r = ri + n.reach;
@@ -200,10 +217,9 @@ void Engine<Rule>::link_near(int i, bool all) {
 template <class Rule>
 void Engine<Rule>::renew(int i) {
   sync(i);
-  geometry_.wrap(state_.r.col(i), state_.image.col(i));
-  mirror(i);
+  geometry_.wrap(flight_[i].r, state_.image.col(i));
   near_.unlink(i);
-  near_.centre.col(i) = state_.r.col(i);
+  near_.centre.col(i) = flight_[i].r;
   near_.reach[i] = 0.5 * (contact_distance() + skin_);
   sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
   cells_.move(i, cells_.locate(near_.centre.col(i)));
@@ -215,18 +231,18 @@ template <class Rule>
 void Engine<Rule>::rescale(double factor) {
   for (int i = 0; i < state_.size(); ++i) sync(i);  // predict() reads positions at now()
   for (int i = 0; i < state_.grains; ++i) {
-    state_.v.col(i) *= factor;
+    flight_[i].v *= factor;
     if constexpr (Rule::has_spin) state_.w.col(i) *= factor;
-    ++state_.counter[i];
-    mirror(i);
+    ++flight_[i].counter;
   }
+  store();
   for (int i = 0; i < state_.size(); ++i) predict(i);
 }
 
 // Particle i must be at now() (synced); its partners are moved on the fly.
 template <class Rule>
 void Engine<Rule>::predict(int i) {
-  const Vec3 ri = state_.r.col(i), vi = state_.v.col(i);
+  const Vec3 ri = flight_[i].r, vi = flight_[i].v;
   const double sigma = contact_distance();
   // Leaving the neighbourhood: |d + v t| + sigma(t) / 2 = reach.
   Event best{now_ + exit_time(ri - near_.centre.col(i), vi, near_.reach[i] - 0.5 * sigma, 0.5 * growth_), 0, 0,
@@ -266,7 +282,7 @@ void Engine<Rule>::predict(int i) {
 }
 
 template <class Rule>
-StopReason Engine<Rule>::run(double until, std::uint64_t max_collisions, std::uint64_t max_events) {
+StopReason Engine<Rule>::process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events) {
   for (std::uint64_t n = 0; n < max_events; ++n) {
     if (log.collisions() >= max_collisions) return StopReason::Collisions;
     const int i = queue_.top();
@@ -287,7 +303,7 @@ void Engine<Rule>::process(int i, const Event& e) {
   switch (e.kind) {
     case EventKind::Pair: {
       const int j = e.partner;
-      if (state_.counter[j] != e.partner_counter) {  // the partner moved on: look again
+      if (flight_[j].counter != e.partner_counter) {  // the partner moved on: look again
         ++stats.stale;
         sync(i);
         predict(i);
@@ -323,45 +339,44 @@ void Engine<Rule>::process(int i, const Event& e) {
 template <class Rule>
 void Engine<Rule>::collide(int a, int b) {
   const bool wall = state_.is_wall(b);
-  const Vec3 dr = geometry_.minimum_image(state_.r.col(a) - state_.r.col(b));
+  Flight &fa = flight_[a], &fb = flight_[b];
+  const Vec3 dr = geometry_.minimum_image(fa.r - fb.r);
   const Vec3 n = dr.normalized();
-  Vec3 g = state_.v.col(a) - state_.v.col(b);
+  Vec3 g = fa.v - fb.v;
   if constexpr (Rule::has_spin) {
     const Vec3 spins = wall ? Vec3(state_.w.col(a)) : Vec3(state_.w.col(a) + state_.w.col(b));
     g -= 0.5 * state_.diameter * spins.cross(n);
   }
   const bool elastic = tc_elastic(a) || (!wall && tc_elastic(b));
   const Vec3 dp = rule_.impulse(n, g, wall ? 1.0 : 0.5, growth_, elastic);
-  state_.v.col(a) += dp;
-  if (!wall) state_.v.col(b) -= dp;
+  fa.v += dp;
+  if (!wall) fb.v -= dp;
   if constexpr (Rule::has_spin) {
     const Vec3 dw = spin_change(n, dp, state_.diameter);
     state_.w.col(a) += dw;
     if (!wall) state_.w.col(b) += dw;
   }
   note_collision(a);
-  mirror(a);
   if (wall) {
     ++log.grain_wall;
-    log.wall_momentum[state_.r(2, b) > 0.5 * geometry_.box.z() ? 1 : 0] += dp;
+    log.wall_momentum[fb.r.z() > 0.5 * geometry_.box.z() ? 1 : 0] += dp;
   } else {
     ++log.grain_grain;
     log.virial += dr.dot(dp);
     note_collision(b);
-    mirror(b);
   }
 }
 
 template <class Rule>
 void Engine<Rule>::hit_plane(int a, int side) {
   const Vec3 n = side == 0 ? Vec3::UnitZ() : Vec3(-Vec3::UnitZ());
-  Vec3 g = state_.v.col(a) - geometry_.wall_velocity[side];
+  Flight& f = flight_[a];
+  Vec3 g = f.v - geometry_.wall_velocity[side];
   if constexpr (Rule::has_spin) g -= 0.5 * state_.diameter * Vec3(state_.w.col(a)).cross(n);
   const Vec3 dp = rule_.impulse(n, g, 1.0, 0.0, tc_elastic(a));
-  state_.v.col(a) += dp;
+  f.v += dp;
   if constexpr (Rule::has_spin) state_.w.col(a) += spin_change(n, dp, state_.diameter);
   note_collision(a);
-  mirror(a);
   ++log.grain_plane;
   log.wall_momentum[side] += dp;
 }

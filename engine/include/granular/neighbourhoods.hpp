@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "granular/cache_line.hpp"
 #include "granular/geometry.hpp"
 #include "granular/state.hpp"
 
@@ -39,13 +40,14 @@ class Neighbourhoods {
  public:
   // Room for `particles`, every list empty.
   void reset(int particles);
-  void clear_lists() { std::fill(count_.begin(), count_.end(), 0); }
+  void clear_lists();
 
   Eigen::Matrix3Xd centre;  // where the particle was at its last update
   Eigen::VectorXd reach;    // radius of its neighbourhood
 
   std::span<const std::int32_t> of(int i) const {
-    return {list_.data() + static_cast<std::size_t>(i) * capacity_, static_cast<std::size_t>(count_[i])};
+    const std::int32_t* b = block(i);
+    return {b + 1, static_cast<std::size_t>(b[0])};
   }
   // Makes i and j neighbours of each other, i seeing j through `image`.
   void link(int i, int j, int image) {
@@ -57,14 +59,24 @@ class Neighbourhoods {
   std::size_t bytes() const;
 
  private:
+  // A list is its length and then its entries, in cache lines of its own:
+  // a typical list (nine entries) is one line, where a length kept apart
+  // would cost a second line at every partner an update touches.
+  static constexpr int kSlots = kCacheLine / sizeof(std::int32_t);
+  std::int32_t* block(int i) { return list_.data() + static_cast<std::size_t>(i) * stride_; }
+  const std::int32_t* block(int i) const { return list_.data() + static_cast<std::size_t>(i) * stride_; }
   void push(int i, std::int32_t entry) {
-    if (count_[i] == capacity_) grow();
-    list_[static_cast<std::size_t>(i) * capacity_ + count_[i]++] = entry;
+    std::int32_t* b = block(i);
+    if (b[0] == stride_ - 1) {
+      grow();
+      b = block(i);
+    }
+    b[1 + b[0]++] = entry;
   }
   void grow();
 
-  int capacity_ = 0;
-  std::vector<std::int32_t> list_, count_;
+  int stride_ = 0;  // slots per list: its length and stride_ - 1 entries
+  std::vector<std::int32_t, CacheLineAllocator<std::int32_t>> list_;
 };
 
 }  // namespace granular
