@@ -19,7 +19,6 @@ CellGrid::CellGrid(const Vec3& lo, const Vec3& extent, const std::array<bool, 3>
   // at most nine hard spheres fit in a cube of 1.3 diameters; grow() covers the rest.
   capacity_ = 8;
   member_.assign(static_cast<std::size_t>(cells()) * capacity_, -1);
-  sphere_.assign(static_cast<std::size_t>(cells()) * capacity_, Sphere{});
   size_.assign(static_cast<std::size_t>(cells()), 0);
   slot_.assign(static_cast<std::size_t>(particles), -1);
   cell_.assign(static_cast<std::size_t>(particles), -1);
@@ -32,35 +31,29 @@ int CellGrid::locate(const Vec3& p) const {
   return index(k[0], k[1], k[2]);
 }
 
-void CellGrid::insert(int i, int c, const Sphere& sphere) {
+void CellGrid::insert(int i, int c) {
   if (size_[c] == capacity_) grow();
   slot_[i] = size_[c]++;
-  const std::size_t at = static_cast<std::size_t>(c) * capacity_ + slot_[i];
-  member_[at] = i;
-  sphere_[at] = sphere;
+  member_[static_cast<std::size_t>(c) * capacity_ + slot_[i]] = i;
   cell_[i] = c;
 }
 
 void CellGrid::remove(int i) {
   // The cell's last member takes i's slot.
-  const std::size_t first = static_cast<std::size_t>(cell_[i]) * capacity_;
-  const std::size_t last = first + --size_[cell_[i]], at = first + slot_[i];
-  member_[at] = member_[last];
-  sphere_[at] = sphere_[last];
-  slot_[member_[at]] = slot_[i];
+  const int c = cell_[i];
+  std::int32_t* first = member_.data() + static_cast<std::size_t>(c) * capacity_;
+  const int last = first[--size_[c]];
+  first[slot_[i]] = last;
+  slot_[last] = slot_[i];
   slot_[i] = cell_[i] = -1;
 }
 
 void CellGrid::grow() {
   const int wider = capacity_ + 4;
   std::vector<std::int32_t> member(size_.size() * static_cast<std::size_t>(wider), -1);
-  decltype(sphere_) sphere(member.size(), Sphere{});
-  for (std::size_t c = 0; c < size_.size(); ++c) {
+  for (std::size_t c = 0; c < size_.size(); ++c)
     std::copy_n(member_.begin() + c * capacity_, size_[c], member.begin() + c * wider);
-    std::copy_n(sphere_.begin() + c * capacity_, size_[c], sphere.begin() + c * wider);
-  }
   member_ = std::move(member);
-  sphere_ = std::move(sphere);
   capacity_ = wider;
 }
 

@@ -4,23 +4,14 @@
 // particles' indices side by side in a fixed number of slots (more when a
 // cell fills), so a scan loads a cell's members at once, not one dependent
 // load per member as a linked list would; moving between cells is O(1).
-// Beside each member the cell keeps a sphere of the owner's (the engine's
-// neighbourhoods), so a scan of the cells around one reads them in order.
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "granular/cache_line.hpp"
 #include "granular/geometry.hpp"
 
 namespace granular {
-
-// A sphere kept with a cell member: centre and radius, half a cache line.
-struct alignas(32) Sphere {
-  Vec3 centre = Vec3::Zero();
-  double reach = 0;
-};
 
 class CellGrid {
  public:
@@ -31,12 +22,9 @@ class CellGrid {
   int count(int d) const { return n_[d]; }
   int cells() const { return n_[0] * n_[1] * n_[2]; }
   int cell_of(int i) const { return cell_[i]; }
-  // The particles in cell c, in no particular order, and their spheres (same order).
+  // The particles in cell c, in no particular order.
   std::span<const std::int32_t> members(int c) const {
     return {member_.data() + static_cast<std::size_t>(c) * capacity_, static_cast<std::size_t>(size_[c])};
-  }
-  std::span<const Sphere> spheres(int c) const {
-    return {sphere_.data() + static_cast<std::size_t>(c) * capacity_, static_cast<std::size_t>(size_[c])};
   }
   std::array<int, 3> coords(int c) const { return {c % n_[0], (c / n_[0]) % n_[1], c / (n_[0] * n_[1])}; }
   int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
@@ -45,12 +33,9 @@ class CellGrid {
   double lower(int d, int k) const { return lo_[d] + k * width_[d]; }
   double upper(int d, int k) const { return k + 1 == n_[d] ? lo_[d] + extent_[d] : lo_[d] + (k + 1) * width_[d]; }
 
-  void insert(int i, int c, const Sphere& sphere = {});
+  void insert(int i, int c);
   void remove(int i);
-  void move(int i, int c, const Sphere& sphere = {}) {
-    remove(i);
-    insert(i, c, sphere);
-  }
+  void move(int i, int c) { remove(i); insert(i, c); }
 
   // One cell around another: its index, and the image its particles are seen
   // through from there (the box shift, and its image_code of geometry.hpp).
@@ -73,8 +58,7 @@ class CellGrid {
   // Memory of the grid's arrays. The order of a cell's members decides
   // nothing: neighbourhood lists break ties by index.
   std::size_t bytes() const {
-    return sizeof(std::int32_t) * (member_.size() + size_.size() + slot_.size() + cell_.size()) +
-           sizeof(Sphere) * sphere_.size();
+    return sizeof(std::int32_t) * (member_.size() + size_.size() + slot_.size() + cell_.size());
   }
 
  private:
@@ -99,7 +83,6 @@ class CellGrid {
   Vec3 lo_ = Vec3::Zero(), extent_ = Vec3::Ones(), width_ = Vec3::Ones();
   int capacity_ = 0;                  // slots per cell
   std::vector<std::int32_t> member_;  // cell c's members in slots [c capacity_, c capacity_ + size_[c])
-  std::vector<Sphere, CacheLineAllocator<Sphere>> sphere_;  // their spheres, slot by slot
   std::vector<std::int32_t> size_;    // members per cell
   std::vector<std::int32_t> slot_;    // per particle: its slot in its cell
   std::vector<std::int32_t> cell_;    // per particle: its cell, or -1

@@ -56,7 +56,7 @@ class Engine {
   // Memory of the engine's own arrays (cells, lists, queue, flight copies).
   std::size_t bytes() const {
     return cells_.bytes() + near_.bytes() +
-           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(std::int32_t) * found_.size();
+           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(Sphere) * sphere_.size() + sizeof(std::int32_t) * found_.size();
   }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events);
@@ -88,6 +88,12 @@ class Engine {
       state_.counter[i] = f.counter;
     }
   }
+  // A neighbourhood in one half cache line, for the scans of link_near: a copy of near_.
+  struct alignas(32) Sphere {
+    Vec3 centre;
+    double reach;
+  };
+  std::vector<Sphere> sphere_;
   StopReason process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events);
   void predict(int i);
   void process(int i, const Event& e);
@@ -132,6 +138,7 @@ Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::opt
   near_.reset(state_.size());
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
+  sphere_.resize(static_cast<std::size_t>(state_.size()));
   found_.resize(static_cast<std::size_t>(state_.size()));
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
@@ -168,10 +175,10 @@ void Engine<Rule>::restore(double now, const Eigen::Matrix3Xd& centre, const Eig
   for (int i = 0; i < state_.size(); ++i) load(i);
   if (&centre != &near_.centre) near_.centre = centre;
   if (&reach != &near_.reach) near_.reach = reach;
+  for (int i = 0; i < state_.size(); ++i) sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
   cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
   near_.clear_lists();
-  for (int i = 0; i < state_.size(); ++i)
-    cells_.insert(i, cells_.locate(near_.centre.col(i)), Sphere{near_.centre.col(i), near_.reach[i]});
+  for (int i = 0; i < state_.size(); ++i) cells_.insert(i, cells_.locate(near_.centre.col(i)));
   for (int i = 0; i < state_.size(); ++i) link_near(i, false);
   if (!events.empty()) queue_.rebuild(std::move(events));
 }
@@ -184,6 +191,7 @@ void Engine<Rule>::link_near(int i, bool all) {
   const int cells = cells_.around(cells_.cell_of(i), around);
   // Plain pointers and locals: the scan is a third of the run time, and the compiler cannot keep
   // members in registers across the stores to found_.
+  const Sphere* sphere = sphere_.data();
   std::int32_t* const first = found_.data();
   std::int32_t* out = first;
   const double ri = near_.reach[i];
@@ -192,11 +200,8 @@ void Engine<Rule>::link_near(int i, bool all) {
   for (int k = 0; k < cells; ++k) {
     const Vec3 c = near_.centre.col(i) - around[k].shift;
     const int image = around[k].image;
-    const auto members = cells_.members(around[k].cell);
-    const Sphere* sphere = cells_.spheres(around[k].cell).data();
-    for (std::size_t m = 0; m < members.size(); ++m) {
-      const int j = members[m];
-      const Sphere& n = sphere[m];
+    for (const std::int32_t j : cells_.members(around[k].cell)) {
+      const Sphere& n = sphere[j];
       const double dx = c.x() - n.centre.x(), dy = c.y() - n.centre.y(), dz = c.z() - n.centre.z();
       const double r = ri + n.reach;
       // A hair wider than the neighbourhoods, against round-off in the exit times. Noted without a
@@ -216,7 +221,8 @@ void Engine<Rule>::renew(int i) {
   near_.unlink(i);
   near_.centre.col(i) = flight_[i].r;
   near_.reach[i] = 0.5 * (contact_distance() + skin_);
-  cells_.move(i, cells_.locate(near_.centre.col(i)), Sphere{near_.centre.col(i), near_.reach[i]});
+  sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
+  cells_.move(i, cells_.locate(near_.centre.col(i)));
   link_near(i, true);
   predict(i);
 }
