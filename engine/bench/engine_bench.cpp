@@ -3,11 +3,19 @@
 // memory per grain of the engine's arrays.
 //   engine-bench [--n N] [--phi PHI] [--rule smooth|walton] [--collisions C] [--repeats R]
 // Without flags: the table (phi 0.5 and 0.58 at N = 4000 and 32000,
-// Walton at phi 0.565).
+// Walton at phi 0.565). Under `valgrind --tool=callgrind --instr-atstart=no`
+// only the timed loop is instrumented (docs/PERFORMANCE.md: simulated cache
+// misses, repeatable where this machine's timings are not).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
 
 #include "granular/engine.hpp"
 #include "granular/packing.hpp"
@@ -34,9 +42,11 @@ double rate_once(const World& packed, Rule rule, std::uint64_t collisions, doubl
   engine.run(kNever, collisions / 10, ~0ull);  // settle
   const std::uint64_t c0 = engine.log.collisions();
   const EngineStats s0 = engine.stats;
+  CALLGRIND_START_INSTRUMENTATION;
   const std::clock_t start = std::clock();
   engine.run(kNever, c0 + collisions, ~0ull);
   const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
+  CALLGRIND_STOP_INSTRUMENTATION;
   const State& s = w.state;
   bytes = sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
           sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() +
