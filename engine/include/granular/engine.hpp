@@ -53,7 +53,7 @@ class Engine {
   const Neighbourhoods& neighbourhoods() const { return near_; }
   const EventQueue& queue() const { return queue_; }
   const Rule& rule() const { return rule_; }
-  // Memory of the engine's own arrays (cells, lists, queue, flight copies).
+  // Memory of the engine's own arrays (cells, lists, queue, flight records).
   std::size_t bytes() const {
     return cells_.bytes() + near_.bytes() +
            queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(Sphere) * sphere_.size() + sizeof(std::int32_t) * found_.size();
