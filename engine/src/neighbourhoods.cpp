@@ -7,7 +7,8 @@ namespace granular {
 void Neighbourhoods::reset(int particles) {
   centre.setZero(3, particles);
   reach.setZero(particles);
-  // Grows on demand: a dense packing has about 14 partners with a 0.3 skin.
+  // One line, and more on demand: about nine partners at phi 0.5 with a 0.3 skin (0.95
+  // grains a unit volume within 1.3 diameters), a few more in denser packings.
   stride_ = kSlots;
   list_.assign(static_cast<std::size_t>(particles) * stride_, 0);
 }

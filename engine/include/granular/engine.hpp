@@ -158,7 +158,7 @@ void Engine<Rule>::start(double T) {
   now_ = T;
   sigma_time_ = T;
   for (int i = 0; i < state_.size(); ++i) {
-    state_.r.col(i) += state_.v.col(i) * (T - state_.t[i]);
+    state_.r.col(i) = state_.position_at(i, T);  // the flight records are loaded from the state below
     state_.t[i] = T;
     geometry_.wrap(state_.r.col(i), state_.image.col(i));
     near_.centre.col(i) = state_.r.col(i);
