@@ -69,8 +69,8 @@ void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats) {
 }
 
 void save_neighbourhoods(const h5::File& f, const Neighbourhoods& near) {
-  h5::write(f, "/checkpoint/neighbourhoods/centre", flat(near.centre));
-  h5::write(f, "/checkpoint/neighbourhoods/reach", flat(near.reach));
+  h5::write(f, "/checkpoint/neighbourhoods/centre", flat(near.centres()));
+  h5::write(f, "/checkpoint/neighbourhoods/reach", flat(near.reaches()));
 }
 
 void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::VectorXd& reach) {

@@ -5,8 +5,7 @@
 namespace granular {
 
 void Neighbourhoods::reset(int particles) {
-  centre.setZero(3, particles);
-  reach.setZero(particles);
+  sphere.assign(static_cast<std::size_t>(particles), Sphere{Vec3::Zero(), 0.0});
   // One line, and more on demand: about nine partners at phi 0.5 with a 0.3 skin (0.95
   // grains a unit volume within 1.3 diameters), a few more in denser packings.
   stride_ = kSlots;
@@ -14,7 +13,7 @@ void Neighbourhoods::reset(int particles) {
 }
 
 void Neighbourhoods::clear_lists() {
-  for (int i = 0; i < reach.size(); ++i) block(i)[0] = 0;
+  for (std::size_t i = 0; i < sphere.size(); ++i) block(static_cast<int>(i))[0] = 0;
 }
 
 void Neighbourhoods::unlink(int i) {
@@ -45,7 +44,19 @@ void Neighbourhoods::grow() {
 }
 
 std::size_t Neighbourhoods::bytes() const {
-  return sizeof(double) * (centre.size() + reach.size()) + sizeof(std::int32_t) * list_.size();
+  return sizeof(Sphere) * sphere.size() + sizeof(std::int32_t) * list_.size();
+}
+
+Eigen::Matrix3Xd Neighbourhoods::centres() const {
+  Eigen::Matrix3Xd c(3, static_cast<Eigen::Index>(sphere.size()));
+  for (std::size_t i = 0; i < sphere.size(); ++i) c.col(static_cast<Eigen::Index>(i)) = sphere[i].centre;
+  return c;
+}
+
+Eigen::VectorXd Neighbourhoods::reaches() const {
+  Eigen::VectorXd r(static_cast<Eigen::Index>(sphere.size()));
+  for (std::size_t i = 0; i < sphere.size(); ++i) r[static_cast<Eigen::Index>(i)] = sphere[i].reach;
+  return r;
 }
 
 }  // namespace granular

@@ -56,7 +56,7 @@ class Engine {
   // Memory of the engine's own arrays (cells, lists, queue, flight records).
   std::size_t bytes() const {
     return cells_.bytes() + near_.bytes() +
-           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(Sphere) * sphere_.size() + sizeof(std::int32_t) * found_.size();
+           queue_.bytes() + sizeof(Flight) * flight_.size() + sizeof(std::int32_t) * found_.size();
   }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events);
@@ -88,12 +88,8 @@ class Engine {
       state_.counter[i] = f.counter;
     }
   }
-  // A neighbourhood in one half cache line, for the scans of link_near: a copy of near_.
-  struct alignas(32) Sphere {
-    Vec3 centre;
-    double reach;
-  };
-  std::vector<Sphere> sphere_;
+  // Rebuilds cells, lists and (if given) the queue from the neighbourhoods' spheres.
+  void rebuild(std::vector<Event> events);
   StopReason process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events);
   void predict(int i);
   void process(int i, const Event& e);
@@ -102,10 +98,15 @@ class Engine {
   void link_near(int i, bool all);
   void collide(int a, int b);
   void hit_plane(int a, int side);
+  // The time of a grain's last collision is kept only for a scene that reads it (TC, free
+  // times): elsewhere it would be a cache line written at every collision for nothing.
+  bool keeps_last_collision() const { return tc_ || log.free_times_from < kNever; }
   void note_collision(int a) {
-    if (now_ >= log.free_times_from && state_.last_collision[a] > -kNever)
-      log.free_times.add(now_ - state_.last_collision[a]);
-    state_.last_collision[a] = now_;
+    if (keeps_last_) {
+      if (now_ >= log.free_times_from && state_.last_collision[a] > -kNever)
+        log.free_times.add(now_ - state_.last_collision[a]);
+      state_.last_collision[a] = now_;
+    }
     ++flight_[a].counter;
   }
   bool tc_elastic(int a) const { return tc_ && now_ - state_.last_collision[a] < *tc_; }
@@ -122,6 +123,7 @@ class Engine {
   std::vector<std::int32_t> found_;  // link_near's candidates (list entries): at most every particle
   std::array<Vec3, 27> image_shift_;  // by image code: the box shift of that image
   double now_ = 0;
+  bool keeps_last_ = true;  // keeps_last_collision(), fixed for one run()
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
 };
 
@@ -138,7 +140,6 @@ Engine<Rule>::Engine(const Geometry& geometry, State& state, Rule rule, std::opt
   near_.reset(state_.size());
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
-  sphere_.resize(static_cast<std::size_t>(state_.size()));
   found_.resize(static_cast<std::size_t>(state_.size()));
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
@@ -161,10 +162,10 @@ void Engine<Rule>::start(double T) {
     state_.r.col(i) = state_.position_at(i, T);  // the flight records are loaded from the state below
     state_.t[i] = T;
     geometry_.wrap(state_.r.col(i), state_.image.col(i));
-    near_.centre.col(i) = state_.r.col(i);
-    near_.reach[i] = 0.5 * (contact_distance() + skin_);
+    near_.sphere[i] = Sphere{state_.r.col(i), 0.5 * (contact_distance() + skin_)};
   }
-  restore(now_, near_.centre, near_.reach, {});
+  for (int i = 0; i < state_.size(); ++i) load(i);
+  rebuild({});
   for (int i = 0; i < state_.size(); ++i) predict(i);
 }
 
@@ -173,12 +174,15 @@ void Engine<Rule>::restore(double now, const Eigen::Matrix3Xd& centre, const Eig
                            std::vector<Event> events) {
   now_ = now;
   for (int i = 0; i < state_.size(); ++i) load(i);
-  if (&centre != &near_.centre) near_.centre = centre;
-  if (&reach != &near_.reach) near_.reach = reach;
-  for (int i = 0; i < state_.size(); ++i) sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
+  for (int i = 0; i < state_.size(); ++i) near_.sphere[i] = Sphere{centre.col(i), reach[i]};
+  rebuild(std::move(events));
+}
+
+template <class Rule>
+void Engine<Rule>::rebuild(std::vector<Event> events) {
   cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
   near_.clear_lists();
-  for (int i = 0; i < state_.size(); ++i) cells_.insert(i, cells_.locate(near_.centre.col(i)));
+  for (int i = 0; i < state_.size(); ++i) cells_.insert(i, cells_.locate(near_.sphere[i].centre));
   for (int i = 0; i < state_.size(); ++i) link_near(i, false);
   if (!events.empty()) queue_.rebuild(std::move(events));
 }
@@ -191,14 +195,14 @@ void Engine<Rule>::link_near(int i, bool all) {
   const int cells = cells_.around(cells_.cell_of(i), around);
   // Plain pointers and locals: the scan is a third of the run time, and the compiler cannot keep
   // members in registers across the stores to found_.
-  const Sphere* sphere = sphere_.data();
+  const Sphere* sphere = near_.sphere.data();
   std::int32_t* const first = found_.data();
   std::int32_t* out = first;
-  const double ri = near_.reach[i];
+  const double ri = sphere[i].reach;
   const int lowest = all ? 0 : i + 1, grains = state_.grains;
   const bool wall_i = state_.is_wall(i);
   for (int k = 0; k < cells; ++k) {
-    const Vec3 c = near_.centre.col(i) - around[k].shift;
+    const Vec3 c = sphere[i].centre - around[k].shift;
     const int image = around[k].image;
     for (const std::int32_t j : cells_.members(around[k].cell)) {
       const Sphere& n = sphere[j];
@@ -219,10 +223,8 @@ void Engine<Rule>::renew(int i) {
   sync(i);
   geometry_.wrap(flight_[i].r, state_.image.col(i));
   near_.unlink(i);
-  near_.centre.col(i) = flight_[i].r;
-  near_.reach[i] = 0.5 * (contact_distance() + skin_);
-  sphere_[i] = Sphere{near_.centre.col(i), near_.reach[i]};
-  cells_.move(i, cells_.locate(near_.centre.col(i)));
+  near_.sphere[i] = Sphere{flight_[i].r, 0.5 * (contact_distance() + skin_)};
+  cells_.move(i, cells_.locate(flight_[i].r));
   link_near(i, true);
   predict(i);
 }
@@ -245,7 +247,8 @@ void Engine<Rule>::predict(int i) {
   const Vec3 ri = flight_[i].r, vi = flight_[i].v;
   const double sigma = contact_distance();
   // Leaving the neighbourhood: |d + v t| + sigma(t) / 2 = reach.
-  Event best{now_ + exit_time(ri - near_.centre.col(i), vi, near_.reach[i] - 0.5 * sigma, 0.5 * growth_), 0, 0,
+  const Sphere& own = near_.sphere[i];
+  Event best{now_ + exit_time(ri - own.centre, vi, own.reach - 0.5 * sigma, 0.5 * growth_), 0, 0,
              EventKind::Renew};
   if (geometry_.planes && !state_.is_wall(i) && vi.z() != 0) {
     // Selects rather than branches on the sign of vz, which is a coin toss.
@@ -283,6 +286,7 @@ void Engine<Rule>::predict(int i) {
 
 template <class Rule>
 StopReason Engine<Rule>::process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events) {
+  keeps_last_ = keeps_last_collision();
   for (std::uint64_t n = 0; n < max_events; ++n) {
     if (log.collisions() >= max_collisions) return StopReason::Collisions;
     const int i = queue_.top();

@@ -36,14 +36,22 @@ struct Near {
   static int opposite(int code) { return 26 - code; }  // the code of (-sx, -sy, -sz)
 };
 
+// A particle's neighbourhood, in half a cache line: the scans of a list
+// update read one per candidate.
+struct alignas(32) Sphere {
+  Vec3 centre;   // where the particle was at its last update
+  double reach;  // radius of its neighbourhood
+};
+
 class Neighbourhoods {
  public:
   // Room for `particles`, every list empty.
   void reset(int particles);
   void clear_lists();
 
-  Eigen::Matrix3Xd centre;  // where the particle was at its last update
-  Eigen::VectorXd reach;    // radius of its neighbourhood
+  std::vector<Sphere> sphere;
+  Eigen::Matrix3Xd centres() const;
+  Eigen::VectorXd reaches() const;
 
   std::span<const std::int32_t> of(int i) const {
     const std::int32_t* b = block(i);
