@@ -25,7 +25,7 @@ namespace granular {
 
 // Neighbourhoods reach this fraction of a diameter beyond contact: a wider
 // skin means fewer updates but more partners per prediction.
-constexpr double kDefaultSkin = 0.3;
+constexpr double kDefaultSkin = 0.4;
 
 // One list entry: the partner's index and which image of it (image_code).
 struct Near {
