@@ -52,10 +52,12 @@ double rate_once(const World& packed, Rule rule, std::uint64_t collisions, doubl
           sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() +
           engine.bytes();
   const double per = 1.0 / double(engine.log.collisions() - c0);
-  std::fprintf(stderr, "  per collision: %.3f events, %.3f neighbourhood updates, %.3f stale\n",
+  std::size_t partners = 0;
+  for (int i = 0; i < s.size(); ++i) partners += engine.neighbourhoods().of(i).size();
+  std::fprintf(stderr, "  per collision: %.3f events, %.3f neighbourhood updates, %.3f stale; %.1f partners a list\n",
                per * double(engine.stats.events - s0.events),
                per * double(engine.stats.neighbourhood_updates - s0.neighbourhood_updates),
-               per * double(engine.stats.stale - s0.stale));
+               per * double(engine.stats.stale - s0.stale), double(partners) / s.size());
   return (engine.log.collisions() - c0) / cpu;
 }
 

@@ -6,8 +6,9 @@ namespace granular {
 
 void Neighbourhoods::reset(int particles) {
   sphere.assign(static_cast<std::size_t>(particles), Sphere{Vec3::Zero(), 0.0});
-  // One line, and more on demand: about nine partners at phi 0.5 with a 0.3 skin (0.95
-  // grains a unit volume within 1.3 diameters), a few more in denser packings.
+  // One line (15 entries), and more on demand: about eleven partners on average at phi 0.5
+  // with a 0.4 skin (0.95 grains a unit volume within 1.4 diameters), so the longest lists
+  // take a second line.
   stride_ = kSlots;
   list_.assign(static_cast<std::size_t>(particles) * stride_, 0);
 }

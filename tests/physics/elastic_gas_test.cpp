@@ -83,3 +83,33 @@ TEST(ElasticGas, RelaxesToMaxwellBoltzmann) {
   }
   EXPECT_LT(ks, 1.63 / std::sqrt(double(u.size())));
 }
+
+TEST(ElasticGas, FreeTimesTileEachGrainsTimelineAndCostNothingWhenOff) {
+  // Each grain's free times tile its timeline between its first and last
+  // collision, so their mean is the inverse of the collision rate per grain,
+  // 1 / Gamma with Gamma = 2 C / (N t), to within 1 / (collisions a grain).
+  const int n = 1000;
+  Scene scene = periodic_scene(n, 0.25);
+  World w = packed_world(scene);
+  Engine<Smooth<ConstantRestitution>> engine(w.geometry, w.state, {{1.0}});
+  engine.start(0.0);
+  engine.run(kNever, 200000, ~0ull);
+  // Neither TC nor free times asked for: no grain's last collision was kept.
+  for (int i = 0; i < n; ++i) ASSERT_EQ(w.state.last_collision[i], -kNever) << "grain " << i;
+  EXPECT_EQ(engine.log.free_times.samples, 0u);
+
+  const double t0 = engine.now();
+  const std::uint64_t c0 = engine.log.collisions();
+  engine.log.free_times_from = t0;
+  engine.run(kNever, c0 + 400000, ~0ull);  // 800 collisions a grain
+  const double t = engine.now() - t0;
+  const double gamma = 2.0 * double(engine.log.collisions() - c0) / (n * t);
+  const auto& h = engine.log.free_times;
+  // The first collision of each grain after t0 has no free time before it.
+  EXPECT_EQ(h.samples, 2 * (engine.log.collisions() - c0) - n);
+  EXPECT_NEAR(h.mean() * gamma, 1.0, 0.01);
+  std::uint64_t binned = 0;
+  for (const std::uint64_t c : h.counts) binned += c;
+  EXPECT_EQ(binned, h.samples);
+  EXPECT_EQ(h.counts.front() + h.counts.back(), 0u);  // no free time below 1e-12 s or above 1e4 s
+}
