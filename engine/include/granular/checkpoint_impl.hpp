@@ -40,8 +40,8 @@ double load_checkpoint(const std::string& path, const std::string& scene_json, E
   if (h5::read_attr_string(f, "/checkpoint", "scene_json") != scene_json)
     throw InputError(path + ": /checkpoint@scene_json: the checkpoint was made for another scene; expected one of this scene (remove it to start again)");
   load_state(f, state);
-  Eigen::Matrix3Xd centre = engine.neighbourhoods().centres();
-  Eigen::VectorXd reach = engine.neighbourhoods().reaches();
+  Eigen::Matrix3Xd centre(3, state.size());  // sized for the check of the stored sizes
+  Eigen::VectorXd reach(state.size());
   load_neighbourhoods(f, centre, reach);
   engine.restore(h5::read_attr_double(f, "/checkpoint", "now"), centre, reach, load_events(f));
   load_log(f, engine.log, engine.stats);

@@ -50,6 +50,8 @@ struct FreeTimeHistogram {
     return 1 + k;
   }
 
+  double mean() const { return samples ? sum / static_cast<double>(samples) : NAN; }
+
  private:
   struct Lookup {
     std::vector<double> edge = FreeTimeHistogram::edges();
@@ -66,9 +68,6 @@ struct FreeTimeHistogram {
       edge.resize(count + 8, INFINITY);
     }
   };
-
- public:
-  double mean() const { return samples ? sum / static_cast<double>(samples) : NAN; }
 };
 
 struct CollisionLog {
