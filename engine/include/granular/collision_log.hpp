@@ -3,9 +3,9 @@
 // virial, the momentum each wall gives the grains, and per-particle free
 // times. Filled by the event loop; never read by it.
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "granular/state.hpp"
@@ -40,8 +40,7 @@ struct FreeTimeHistogram {
     const double* e = lookup.edge.data();
     if (!(dt >= e[0])) return 0;
     if (dt >= e[lookup.count - 1]) return lookup.count;
-    std::uint64_t bits;
-    std::memcpy(&bits, &dt, sizeof bits);
+    const auto bits = std::bit_cast<std::uint64_t>(dt);
     // A binade spans 20 log10(2) = 6.02 bins: seven comparisons without a branch (the
     // bin of a random time is a coin toss), the edges padded with infinities.
     const std::size_t first = lookup.first[(bits >> 52) & 0x7ff];
