@@ -6,6 +6,7 @@
 #include <string>
 
 #include "granular/engine.hpp"
+#include "granular/free_times.hpp"
 #include "granular/packing.hpp"
 #include "granular/scene.hpp"
 #include "granular/thermal.hpp"

@@ -62,8 +62,8 @@ World with_spin(const World& packed, const Scene& rough) {
 }
 
 // The state's arrays plus the engine's own (cells, lists, queue, flight copies).
-template <class Rule>
-std::size_t bytes_of(const State& s, const Engine<Rule>& engine) {
+template <class Engine>
+std::size_t bytes_of(const State& s, const Engine& engine) {
   return sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
          sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() + engine.bytes();
 }
@@ -77,14 +77,14 @@ struct LoopResult {
 template <class Rule>
 LoopResult loop_once(const World& start, Rule rule, std::optional<double> tc, std::uint64_t collisions) {
   World w = start;
-  Engine<Rule> engine(w.geometry, w.state, rule, tc);
+  Engine<Rule, ObserverSet<Counts, Virial, Dissipation>> engine(w.geometry, w.state, rule, tc);
   engine.start(0.0);
   engine.run(kNever, collisions / 10, ~0ull);  // settle: caches, heap shape
-  const std::uint64_t c0 = engine.log.collisions();
+  const std::uint64_t c0 = engine.stats.collisions;
   const double t0 = engine.now(), cpu0 = cpu_now();
   engine.run(kNever, c0 + collisions, ~0ull);
   const double cpu = cpu_now() - cpu0;
-  const double done = double(engine.log.collisions() - c0);
+  const double done = double(engine.stats.collisions - c0);
   return {1e9 * cpu / done, bytes_of(w.state, engine), (engine.now() - t0) * w.state.grains / (2 * done)};
 }
 

@@ -24,15 +24,6 @@ void save_state(const h5::File& f, const State& s) {
   h5::write(f, g + "image", std::vector<std::int32_t>(s.image.data(), s.image.data() + s.image.size()));
   h5::write(f, g + "counter", std::vector<std::uint64_t>(s.counter.begin(), s.counter.end()));
   h5::write(f, g + "last_collision", flat(s.last_collision));
-  std::vector<std::int32_t> partner;
-  std::vector<double> time;
-  for (const auto& met : s.met)
-    for (const State::Met& m : met) {
-      partner.push_back(m.partner);
-      time.push_back(m.time);
-    }
-  h5::write(f, g + "met_partner", partner);
-  h5::write(f, g + "met_time", time);
 }
 
 void load_state(const h5::File& f, State& s) {
@@ -47,68 +38,80 @@ void load_state(const h5::File& f, State& s) {
     throw InputError(f.path() + ": " + g + "counter: wrong size; expected a checkpoint of this scene");
   std::copy(c.begin(), c.end(), s.counter.begin());
   unflat(f, g + "last_collision", s.last_collision);
-  const auto partner = h5::read<std::int32_t>(f, g + "met_partner");
-  const auto time = h5::read<double>(f, g + "met_time");
-  const std::size_t n = s.met.size() * State::kRemembered;
-  if (partner.size() != n || time.size() != n)
-    throw InputError(f.path() + ": " + g + "met_partner: wrong size; expected a checkpoint of this scene");
-  for (std::size_t k = 0; k < n; ++k) s.met[k / State::kRemembered][k % State::kRemembered] = {partner[k], time[k]};
 }
 
-void save_log(const h5::File& f, const CollisionLog& log, const EngineStats& stats) {
-  const std::string g = "/checkpoint/log/";
-  h5::write(f, g + "counts",
-            std::vector<std::uint64_t>{log.grain_grain, log.grain_wall, log.grain_plane, stats.events,
-                                       stats.neighbourhood_updates, stats.stale, log.free_times.samples, log.repeats,
-                                       log.impulses.samples, log.repeat_impulses.samples, log.repeat_free_times.samples,
-                                       log.repeat_gaps.samples});
-  h5::write(
-      f, g + "sums",
-      std::vector<double>{log.virial, log.wall_momentum[0].x(), log.wall_momentum[0].y(), log.wall_momentum[0].z(),
-                          log.wall_momentum[1].x(), log.wall_momentum[1].y(), log.wall_momentum[1].z(),
-                          log.free_times.sum, log.dissipated, log.counted_virial, log.repeat_virial, log.impulses.sum,
-                          log.repeat_impulses.sum, log.repeat_free_times.sum, log.repeat_gaps.sum});
-  h5::write(f, g + "virial_tensor", std::vector<double>(log.virial_tensor.data(), log.virial_tensor.data() + 9));
-  h5::write(f, g + "free_times", log.free_times.counts);
-  h5::write(f, g + "impulses", log.impulses.counts);
-  h5::write(f, g + "repeat_impulses", log.repeat_impulses.counts);
-  h5::write(f, g + "repeat_free_times", log.repeat_free_times.counts);
-  h5::write(f, g + "repeat_gaps", log.repeat_gaps.counts);
+void save_stats(const h5::File& f, const EngineStats& stats) {
+  h5::write(f, "/checkpoint/engine/stats",
+            std::vector<std::uint64_t>{stats.events, stats.neighbourhood_updates, stats.stale, stats.collisions});
 }
 
-void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats) {
-  const std::string g = "/checkpoint/log/";
-  auto c = h5::read<std::uint64_t>(f, g + "counts");
-  auto s = h5::read<double>(f, g + "sums");
-  log.grain_grain = c.at(0);
-  log.grain_wall = c.at(1);
-  log.grain_plane = c.at(2);
-  stats.events = c.at(3);
-  stats.neighbourhood_updates = c.at(4);
-  stats.stale = c.at(5);
-  log.free_times.samples = c.at(6);
-  log.repeats = c.at(7);
-  log.impulses.samples = c.at(8);
-  log.repeat_impulses.samples = c.at(9);
-  log.repeat_free_times.samples = c.at(10);
-  log.repeat_gaps.samples = c.at(11);
-  log.virial = s.at(0);
-  log.wall_momentum[0] = Vec3(s.at(1), s.at(2), s.at(3));
-  log.wall_momentum[1] = Vec3(s.at(4), s.at(5), s.at(6));
-  log.free_times.sum = s.at(7);
-  log.dissipated = s.at(8);
-  log.counted_virial = s.at(9);
-  log.repeat_virial = s.at(10);
-  log.impulses.sum = s.at(11);
-  log.repeat_impulses.sum = s.at(12);
-  log.repeat_free_times.sum = s.at(13);
-  log.repeat_gaps.sum = s.at(14);
-  unflat(f, g + "virial_tensor", log.virial_tensor);
-  log.free_times.counts = h5::read<std::uint64_t>(f, g + "free_times");
-  log.impulses.counts = h5::read<std::uint64_t>(f, g + "impulses");
-  log.repeat_impulses.counts = h5::read<std::uint64_t>(f, g + "repeat_impulses");
-  log.repeat_free_times.counts = h5::read<std::uint64_t>(f, g + "repeat_free_times");
-  log.repeat_gaps.counts = h5::read<std::uint64_t>(f, g + "repeat_gaps");
+void load_stats(const h5::File& f, EngineStats& stats) {
+  const auto c = h5::read<std::uint64_t>(f, "/checkpoint/engine/stats");
+  if (c.size() != 4) throw InputError(f.path() + ": /checkpoint/engine/stats: expected 4 counts");
+  stats = EngineStats{c[0], c[1], c[2], c[3]};
+}
+
+void FieldWriter::operator()(const char* name, std::uint64_t v) const {
+  h5::write(f, group + name, std::vector<std::uint64_t>{v});
+}
+void FieldWriter::operator()(const char* name, double v) const { h5::write(f, group + name, std::vector<double>{v}); }
+void FieldWriter::operator()(const char* name, const Eigen::Matrix3d& m) const { h5::write(f, group + name, flat(m)); }
+void FieldWriter::operator()(const char* name, const std::array<Vec3, 2>& v) const {
+  h5::write(f, group + name, std::vector<double>{v[0].x(), v[0].y(), v[0].z(), v[1].x(), v[1].y(), v[1].z()});
+}
+void FieldWriter::operator()(const char* name, const LogHistogram& h) const {
+  const std::string g = group + name;
+  h5::write(f, g + "/counts", h.counts);
+  h5::write(f, g + "/sum", std::vector<double>{h.sum});
+  h5::write(f, g + "/samples", std::vector<std::uint64_t>{h.samples});
+}
+void FieldWriter::operator()(const char* name, const FreeTimes::Partners& met) const {
+  std::vector<std::int32_t> partner;
+  std::vector<double> time;
+  for (const auto& recent : met)
+    for (const FreeTimes::Met& m : recent) {
+      partner.push_back(m.partner);
+      time.push_back(m.time);
+    }
+  h5::write(f, group + name + "_partner", partner);
+  h5::write(f, group + name + "_time", time);
+}
+
+namespace {
+
+// The dataset at `path` with exactly `count` values.
+template <class T>
+std::vector<T> read_sized(const h5::File& f, const std::string& path, std::size_t count) {
+  auto v = h5::read<T>(f, path);
+  if (v.size() != count)
+    throw InputError(f.path() + ": " + path + ": " + std::to_string(v.size()) + " values; expected " +
+                     std::to_string(count) + ", a checkpoint of this scene");
+  return v;
+}
+
+}  // namespace
+
+void FieldReader::operator()(const char* name, std::uint64_t& v) const {
+  v = read_sized<std::uint64_t>(f, group + name, 1)[0];
+}
+void FieldReader::operator()(const char* name, double& v) const { v = read_sized<double>(f, group + name, 1)[0]; }
+void FieldReader::operator()(const char* name, Eigen::Matrix3d& m) const { unflat(f, group + name, m); }
+void FieldReader::operator()(const char* name, std::array<Vec3, 2>& v) const {
+  const auto x = read_sized<double>(f, group + name, 6);
+  v = {Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5])};
+}
+void FieldReader::operator()(const char* name, LogHistogram& h) const {
+  const std::string g = group + name;
+  h.counts = read_sized<std::uint64_t>(f, g + "/counts", h.counts.size());
+  h.sum = read_sized<double>(f, g + "/sum", 1)[0];
+  h.samples = read_sized<std::uint64_t>(f, g + "/samples", 1)[0];
+}
+void FieldReader::operator()(const char* name, FreeTimes::Partners& met) const {
+  const std::size_t n = met.size() * FreeTimes::kRemembered;
+  const auto partner = read_sized<std::int32_t>(f, group + name + "_partner", n);
+  const auto time = read_sized<double>(f, group + name + "_time", n);
+  for (std::size_t k = 0; k < n; ++k)
+    met[k / FreeTimes::kRemembered][k % FreeTimes::kRemembered] = {partner[k], time[k]};
 }
 
 void save_neighbourhoods(const h5::File& f, const Neighbourhoods& near) {

@@ -5,11 +5,12 @@
 #include <limits>
 
 #include "granular/apart.hpp"
-#include "granular/collision_log.hpp"
+#include "granular/checkpoint.hpp"
 #include "granular/content_seal.hpp"
 #include "granular/error.hpp"
 #include "granular/event_queue.hpp"
 #include "granular/h5.hpp"
+#include "granular/scene_observers.hpp"
 
 namespace granular {
 namespace {
@@ -21,6 +22,7 @@ class Checker {
   Checker(const std::string& path, const Scene& scene, const State& state)
       : path_(path),
         scene_(scene),
+        state_(state),
         particles_(static_cast<std::size_t>(state.size())),
         grains_(static_cast<std::size_t>(state.grains)),
         spin_(state.has_spin()) {}
@@ -37,9 +39,9 @@ class Checker {
     const double cpu = h5::read_attr_double(f, "/checkpoint", "cpu_seconds");
     if (!(std::isfinite(cpu) && cpu >= 0)) refuse("/checkpoint@cpu_seconds", "not a duration", "finite seconds >= 0");
     state(f);
-    met(f);
     events(f);
-    log(f);
+    take<std::uint64_t>(f, "/checkpoint/engine/stats", 4);
+    observers(f);
     recorder(f);
   }
 
@@ -143,30 +145,41 @@ class Checker {
     }
   }
 
-  void log(const h5::File& f) const {
-    const std::string g = "/checkpoint/log/";
-    take<std::uint64_t>(f, g + "counts", 12);
-    finite(g + "sums", take<double>(f, g + "sums", 15));
-    finite(g + "virial_tensor", take<double>(f, g + "virial_tensor", 9));
-    const std::size_t bins = LogHistogram{}.counts.size();
-    for (const char* h : {"free_times", "impulses", "repeat_impulses", "repeat_free_times", "repeat_gaps"})
-      take<std::uint64_t>(f, g + h, bins);
+  // Each of the scene's observers: its fields of the sizes the scene gives them, finite.
+  void observers(const h5::File& f) const {
+    with_observers(scene_, [&]<class Set>(std::type_identity<Set>, auto) {
+      make_observers<Set>(scene_, state_).each([&]<class O>(O& o) {
+        O::fields(o, [&](const char* name, auto& field) { check(f, observer_group(O::name) + name, field); });
+      });
+    });
   }
-
+  void check(const h5::File& f, const std::string& path, std::uint64_t) const { take<std::uint64_t>(f, path, 1); }
+  void check(const h5::File& f, const std::string& path, double) const { finite(path, take<double>(f, path, 1)); }
+  void check(const h5::File& f, const std::string& path, const Eigen::Matrix3d&) const {
+    finite(path, take<double>(f, path, 9));
+  }
+  void check(const h5::File& f, const std::string& path, const std::array<Vec3, 2>&) const {
+    finite(path, take<double>(f, path, 6));
+  }
+  void check(const h5::File& f, const std::string& path, const LogHistogram& h) const {
+    take<std::uint64_t>(f, path + "/counts", h.counts.size());
+    finite(path + "/sum", take<double>(f, path + "/sum", 1));
+    take<std::uint64_t>(f, path + "/samples", 1);
+  }
   // The grains' recent partners: a grain, a wall particle, a backstop (-2, -3) or none (-1), met before now.
-  void met(const h5::File& f) const {
-    const std::string g = "/checkpoint/state/";
-    const std::size_t n = grains_ * State::kRemembered;
-    const auto partner = take<std::int32_t>(f, g + "met_partner", n);
-    const auto time = take<double>(f, g + "met_time", n);
+  void check(const h5::File& f, const std::string& path, const FreeTimes::Partners& met) const {
+    constexpr int kRemembered = FreeTimes::kRemembered;
+    const std::size_t n = met.size() * kRemembered;
+    const auto partner = take<std::int32_t>(f, path + "_partner", n);
+    const auto time = take<double>(f, path + "_time", n);
     for (std::size_t k = 0; k < n; ++k) {
       if (partner[k] < -3 || partner[k] >= static_cast<std::int64_t>(particles_))
-        refuse(g + "met_partner",
-               "grain " + std::to_string(k / State::kRemembered) + " met partner " + std::to_string(partner[k]),
+        refuse(path + "_partner",
+               "grain " + std::to_string(k / kRemembered) + " met partner " + std::to_string(partner[k]),
                "a particle, a backstop (-2, -3) or none (-1)");
       if (!(std::isfinite(time[k]) && time[k] <= now_))
-        refuse(g + "met_time",
-               "grain " + std::to_string(k / State::kRemembered) + " met a partner at " + std::to_string(time[k]),
+        refuse(path + "_time",
+               "grain " + std::to_string(k / kRemembered) + " met a partner at " + std::to_string(time[k]),
                "finite times up to /checkpoint@now");
     }
   }
@@ -207,6 +220,7 @@ class Checker {
 
   std::string path_;
   const Scene& scene_;
+  const State& state_;
   std::size_t particles_, grains_;
   bool spin_;
   double now_ = 0;

@@ -50,7 +50,7 @@ PackingReport compress(const Scene& scene, World& world, const std::function<voi
   const auto budget = static_cast<std::uint64_t>(scene.max_collisions_per_grain * s.grains);
   const std::uint64_t chunk = 20 * static_cast<std::uint64_t>(s.size()) + 1000;
   while (engine.run(t_end, budget, chunk) != StopReason::Time) {
-    if (engine.log.collisions() >= budget) {
+    if (engine.stats.collisions >= budget) {
       const double reached = scene.solid_fraction * std::pow(engine.contact_distance() / sigma, 3);
       throw InputError(scene.file + ": /grains/solid_fraction: the compression jammed at " + std::to_string(reached) +
                        " before reaching " + std::to_string(scene.solid_fraction) + " (" + std::to_string(budget) +
@@ -73,7 +73,7 @@ PackingReport compress(const Scene& scene, World& world, const std::function<voi
   }
   s.t.setZero();
   s.v.leftCols(s.grains).setZero();
-  report.collisions = engine.log.collisions();
+  report.collisions = engine.stats.collisions;
   report.largest_overlap = largest_overlap(world, sigma, 0.0);
   set_wall_motion(scene, world, true);
   return report;

@@ -28,6 +28,13 @@ std::vector<double> columns(const Eigen::Matrix3Xd& m, int count) {
   return std::vector<double>(m.data(), m.data() + 3 * count);
 }
 
+// The observer a scene's recorder reads: the scene's set has it (scene_observers.hpp).
+template <class O>
+const O* need(const O* o) {
+  if (!o) throw std::logic_error(std::string("the recorder needs the ") + O::name + " observer");
+  return o;
+}
+
 // The snapshot elements of H5MD: {step, time, value}, value frames x N x 3 (the box: frames x 3 x 3).
 const char* const kSnapshotElements[] = {"position", "velocity", "angular_velocity", "image", "box/edges"};
 
@@ -125,13 +132,13 @@ double Recorder::next_time() const {
   return t;
 }
 
-void Recorder::observe(double T, const State& s, const CollisionLog& log) {
+void Recorder::observe(double T, const State& s, const Observed& o) {
   if (scene_.trajectory_interval && next_frame() <= T) trajectory_frame(T, s);
   if (next_snapshot() < scene_.snapshot_times.size() && scene_.snapshot_times[next_snapshot()] <= T) snapshot(T, s);
-  if (next_sample() <= T) sample(T, s, log);
+  if (next_sample() <= T) sample(T, s, o);
 }
 
-void Recorder::sample(double T, const State& s, const CollisionLog& log) {
+void Recorder::sample(double T, const State& s, const Observed& o) {
   const int n = s.grains;
   const double dt = T - last_time_;
   double ke = 0, ke_rot = 0, fluct = 0;
@@ -164,34 +171,37 @@ void Recorder::sample(double T, const State& s, const CollisionLog& log) {
   series_["temperature"].push_back(temperature);
   // Momentum per unit area per unit time, in units of P*.
   const double to_stress = scene_.stress_scale() / (scene_.box.x() * scene_.box.y() * dt);
-  const Vec3 bottom = log.wall_momentum[0] - last_wall_[0], top = log.wall_momentum[1] - last_wall_[1];
+  const std::array<Vec3, 2> wall = scene_.couette() ? need(o.walls)->sum : last_wall_;
+  const Vec3 bottom = wall[0] - last_wall_[0], top = wall[1] - last_wall_[1];
   series_["P_bottom"].push_back(bottom.z() * to_stress);
   series_["P_top"].push_back(-top.z() * to_stress);
   series_["tau_bottom"].push_back(-bottom.x() * to_stress);
   series_["tau_top"].push_back(top.x() * to_stress);
   // Z = PV/(NkT) = 1 + sum r_ij . dp_i / (3 N kT dt), unit mass.
-  const double dvir = log.virial - last_virial_;
+  const double virial = scene_.couette() ? last_virial_ : need(o.virial)->sum;
+  const double dvir = virial - last_virial_;
   series_["Z"].push_back(temperature > 0 && n ? 1 + dvir / (3.0 * n * temperature * dt) : NAN);
   const double volume = scene_.box.prod();
+  const double dissipated = scene_.has_t_star() ? need(o.dissipation)->sum : last_dissipated_;
   if (scene_.has_t_star()) {
     // Energy lost per unit volume and time, in rho_p sigma^2 gamma^3.
     const double to_power = scene_.stress_scale() / (scene_.shear_rate() * volume * dt);
-    series_["dissipation"].push_back((log.dissipated - last_dissipated_) * to_power);
+    series_["dissipation"].push_back((dissipated - last_dissipated_) * to_power);
   }
+  const Eigen::Matrix3d tensor = scene_.lees_edwards() ? need(o.virial_tensor)->sum : last_virial_tensor_;
   if (scene_.lees_edwards()) {
     // The pressure tensor: the state's kinetic part now, the collisions' over the interval.
-    const Eigen::Matrix3d P = (kinetic + (log.virial_tensor - last_virial_tensor_) / dt) *
-                              (scene_.stress_scale() / volume);
+    const Eigen::Matrix3d P = (kinetic + (tensor - last_virial_tensor_) / dt) * (scene_.stress_scale() / volume);
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) series_["stress"].push_back(P(a, b));
     const double scale = scene_.diameter * scene_.shear_rate();
     series_["granular_temperature"].push_back(temperature / (scale * scale));
   }
   last_time_ = T;
-  last_virial_ = log.virial;
-  last_wall_ = log.wall_momentum;
-  last_dissipated_ = log.dissipated;
-  last_virial_tensor_ = log.virial_tensor;
+  last_virial_ = virial;
+  last_wall_ = wall;
+  last_dissipated_ = dissipated;
+  last_virial_tensor_ = tensor;
   ++samples_;
   if (series_.at("time").size() >= kSampleBlock) flush();
 }
@@ -245,7 +255,7 @@ void Recorder::trajectory_frame(double T, const State& s) {
   ++frames_;
 }
 
-void Recorder::finish(const State& s, const CollisionLog& log, double T) {
+void Recorder::finish(const State& s, const Observed& o, double T) {
   const h5::File& f = *out_;
   const std::size_t n = static_cast<std::size_t>(s.grains);
   // Snapshots, then the final state as the last frame (no frame twice).
@@ -269,38 +279,41 @@ void Recorder::finish(const State& s, const CollisionLog& log, double T) {
     h5::write(f, run_file::velocity_profile + "/u_x", u);
   }
 
+  const Counts& counts = *need(o.counts);
   h5::make_group(f, run_file::collisions);
-  h5::write_attr(f, run_file::collisions, "total", static_cast<std::int64_t>(log.collisions()));
-  h5::write_attr(f, run_file::collisions, "grain_grain", static_cast<std::int64_t>(log.grain_grain));
-  h5::write_attr(f, run_file::collisions, "grain_wall", static_cast<std::int64_t>(log.grain_wall));
-  h5::write_attr(f, run_file::collisions, "grain_plane", static_cast<std::int64_t>(log.grain_plane));
+  h5::write_attr(f, run_file::collisions, "total", static_cast<std::int64_t>(counts.total()));
+  h5::write_attr(f, run_file::collisions, "grain_grain", static_cast<std::int64_t>(counts.grain_grain));
+  h5::write_attr(f, run_file::collisions, "grain_wall", static_cast<std::int64_t>(counts.grain_wall));
+  h5::write_attr(f, run_file::collisions, "grain_plane", static_cast<std::int64_t>(counts.grain_plane));
   h5::write_attr(f, run_file::collisions, "end_time_seconds", T);
   if (scene_.free_times()) {
-    const auto& c = log.free_times.counts;
+    const FreeTimes& ft = *need(o.free_times);
+    const auto& c = ft.free_times.counts;
     h5::write(f, run_file::free_time + "/edges", LogHistogram::edges());
     h5::write(f, run_file::free_time + "/counts", std::vector<std::uint64_t>(c.begin() + 1, c.end() - 1));
     h5::write_attr(f, run_file::free_time + "/counts", "underflow", static_cast<std::int64_t>(c.front()));
     h5::write_attr(f, run_file::free_time + "/counts", "overflow", static_cast<std::int64_t>(c.back()));
-    h5::write(f, run_file::mean_free_time, std::vector<double>{log.free_times.mean()});
-    // Repeat collisions: a pair that met among a grain's last State::kRemembered collisions.
+    h5::write(f, run_file::mean_free_time, std::vector<double>{ft.free_times.mean()});
+    // Repeat collisions: a pair that met among a grain's last FreeTimes::kRemembered collisions.
     auto regular = [](const LogHistogram& h) {
       return std::vector<std::uint64_t>(h.counts.begin() + 1, h.counts.end() - 1);
     };
-    h5::write(f, run_file::free_time + "/repeat_counts", regular(log.repeat_free_times));
+    h5::write(f, run_file::free_time + "/repeat_counts", regular(ft.repeat_free_times));
     h5::write(f, run_file::repeat_gap + "/edges", LogHistogram::edges());
-    h5::write(f, run_file::repeat_gap + "/counts", regular(log.repeat_gaps));
+    h5::write(f, run_file::repeat_gap + "/counts", regular(ft.repeat_gaps));
     h5::write(f, run_file::impulse + "/edges", LogHistogram::edges());
-    h5::write(f, run_file::impulse + "/counts", regular(log.impulses));
-    h5::write(f, run_file::impulse + "/repeat_counts", regular(log.repeat_impulses));
+    h5::write(f, run_file::impulse + "/counts", regular(ft.impulses));
+    h5::write(f, run_file::impulse + "/repeat_counts", regular(ft.repeat_impulses));
     h5::write_attr(f, run_file::impulse, "unit", std::string("m/s (impulse per unit grain mass)"));
     const std::string& stats = run_file::collisions;
-    h5::write_attr(f, stats, "counted", static_cast<std::int64_t>(log.impulses.samples));
-    h5::write_attr(f, stats, "repeats", static_cast<std::int64_t>(log.repeats));
-    h5::write_attr(f, stats, "counted_virial", log.counted_virial);
-    h5::write_attr(f, stats, "repeat_virial", log.repeat_virial);
+    h5::write_attr(f, stats, "counted", static_cast<std::int64_t>(ft.impulses.samples));
+    h5::write_attr(f, stats, "repeats", static_cast<std::int64_t>(ft.repeats));
+    h5::write_attr(f, stats, "counted_virial", ft.counted_virial);
+    h5::write_attr(f, stats, "repeat_virial", ft.repeat_virial);
   }
   // Collisions per grain per second, whatever the free-time observer did.
-  const double per_grain = n && T > 0 ? (2.0 * log.grain_grain + log.grain_wall + log.grain_plane) / (n * T) : 0.0;
+  const double per_grain = n && T > 0 ? (2.0 * counts.grain_grain + counts.grain_wall + counts.grain_plane) / (n * T)
+                                      : 0.0;
   h5::write_attr(f, run_file::collisions, "rate_per_grain", per_grain);
 }
 

@@ -17,6 +17,7 @@
 #include "granular/rules.hpp"
 #include "granular/scene_limits.hpp"
 #include "granular/scene_match.hpp"
+#include "granular/scene_observers.hpp"
 
 namespace granular {
 namespace {
@@ -72,8 +73,8 @@ class IdleDetector {
   std::string check(const Engine& engine) {
     if (!active_) return {};
     if (engine.queue().event(engine.queue().top()).time == kNever) return "no event can happen any more";
-    if (engine.log.collisions() != collisions_) {
-      collisions_ = engine.log.collisions();
+    if (engine.stats.collisions != collisions_) {
+      collisions_ = engine.stats.collisions;
       events_ = engine.stats.events;
       return {};
     }
@@ -116,14 +117,14 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
     // A run that ends only by collisions would wait for ever where none can come.
     if (const std::string why = idle.check(engine); !why.empty()) {
       std::cerr << "shear " << scene.name << ": " << why << "; ending at t = " << engine.now() << " s after "
-                << engine.log.collisions() << " collisions, short of /run/end/collisions\n";
+                << engine.stats.collisions << " collisions, short of /run/end/collisions\n";
       break;
     }
     if (reason == StopReason::Time) {
-      if (until >= next) recorder.observe(until, state, engine.log);
+      if (until >= next) recorder.observe(until, state, observed(engine.observers));
       if (until >= scene.end_time) break;
     }
-    if (const std::string why = stall.check(engine.log.collisions(), engine.now()); !why.empty()) {
+    if (const std::string why = stall.check(engine.stats.collisions, engine.now()); !why.empty()) {
       std::error_code ec;
       std::filesystem::remove(checkpoint, ec);
       out.keep_on_failure(false);
@@ -135,8 +136,8 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
       throw InputError(scene.file + at + "; expected collision.tc, the TC model's time (e.g. 1e-6 s), to run on");
     }
     if (!std::isfinite(scene.end_time))
-      check_record_growth(scene, engine.now(), engine.log.collisions());  // a count has no size up front
-    progress.update(engine.now() / per_unit, engine.log.collisions());
+      check_record_growth(scene, engine.now(), engine.stats.collisions);  // a count has no size up front
+    progress.update(engine.now() / per_unit, engine.stats.collisions);
     const bool due = std::chrono::steady_clock::now() - last_checkpoint >
                      std::chrono::duration<double>(scene.checkpoint_seconds);
     if (due || g_signal) {
@@ -154,10 +155,10 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
       }
     }
   }
-  progress.update(engine.now() / per_unit, engine.log.collisions(), true);
+  progress.update(engine.now() / per_unit, engine.stats.collisions, true);
   progress.finish();
 
-  recorder.finish(state, engine.log, engine.now());
+  recorder.finish(state, observed(engine.observers), engine.now());
   h5::write_attr(f, "/parameters", "cpu_seconds", cpu_total());
   h5::write_attr(f, "/parameters", "events", static_cast<std::int64_t>(engine.stats.events));
   h5::write_attr(f, "/parameters", "neighbourhood_updates",
@@ -165,13 +166,13 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
   h5::write_attr(f, "/parameters", "stale_events", static_cast<std::int64_t>(engine.stats.stale));
   seal(f, "/parameters");  // last: over everything written, as write_output does
   f.finish();  // a full disk shows here, before the rename
-  std::cerr << "shear " << scene.name << ": " << engine.log.collisions() << " collisions to t = " << engine.now()
-            << " s in " << cpu_total() << " CPU s (" << engine.log.collisions() / std::max(cpu_total(), 1e-9)
+  std::cerr << "shear " << scene.name << ": " << engine.stats.collisions << " collisions to t = " << engine.now()
+            << " s in " << cpu_total() << " CPU s (" << engine.stats.collisions / std::max(cpu_total(), 1e-9)
             << " collisions/s) -> " << args.out << "\n";
   return 0;
 }
 
-template <bool kSliding, class Rule>
+template <class Observers, bool kSliding, class Rule>
 int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   h5::File input = open_input(args.in, "initialise");
   World world = read_initial_world(scene, input);
@@ -179,8 +180,8 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   check_initial_world(scene, world, args.in);
   input.close();
   State& state = world.state;
-  Engine<Rule, kSliding> engine(world.geometry, state, rule, scene.collision.tc);
-  engine.log.free_times_from = scene.free_times_from;
+  Engine<Rule, Observers, kSliding> engine(world.geometry, state, rule, scene.collision.tc, kDefaultSkin,
+                                           make_observers<Observers>(scene, state));
   Recorder recorder(scene);
   const std::string checkpoint = checkpoint_path(args.out);
   remove_leftovers(checkpoint, kCheckpointWriting);  // of killed runs: we hold the output's lock
@@ -238,7 +239,10 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
 
 int run_shear(const StageArgs& args, const Scene& scene) {
   return with_rule(scene, [&](auto rule) {
-    return scene.lees_edwards() ? run_with<true>(args, scene, rule) : run_with<false>(args, scene, rule);
+    return with_observers(
+        scene, [&]<class Observers, bool kSliding>(std::type_identity<Observers>, std::bool_constant<kSliding>) {
+          return run_with<Observers, kSliding>(args, scene, rule);
+        });
   });
 }
 

@@ -14,7 +14,6 @@ void State::resize(int n_grains, int n_walls, bool spin) {
   image.setZero(3, n);
   counter.assign(static_cast<std::size_t>(n), 0);
   last_collision.setConstant(n_grains, -std::numeric_limits<double>::infinity());
-  met.assign(static_cast<std::size_t>(n_grains), {});
 }
 
 }  // namespace granular

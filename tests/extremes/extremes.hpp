@@ -151,7 +151,7 @@ inline Result run_checked(const Scene& scene, World& w, std::uint64_t collisions
       const double E = kinetic_energy(w.state);
       if (E0 > 0) r.energy_rise = std::max(r.energy_rise, (E - previous) / E0);
       previous = E;
-      r.collisions = engine.log.collisions();
+      r.collisions = engine.stats.collisions;
       r.end_time = engine.now();
       r.ended = why != StopReason::Budget;
       if (why != StopReason::Collisions) break;

@@ -25,7 +25,7 @@ TEST(LongRun, HundredMillionCollisionsAtPhi060) {
     total.worst_outside = std::max(total.worst_outside, inv.outside);
     overlaps.push_back(inv.overlap);
   }
-  total.collisions = engine.log.collisions();
+  total.collisions = engine.stats.collisions;
   total.worst_overlap = *std::max_element(overlaps.begin(), overlaps.end());
   total.energy_drift = (kinetic_energy(w.state) - E0) / E0;
   expect_invariants(total);

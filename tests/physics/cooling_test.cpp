@@ -21,7 +21,7 @@ TEST(Cooling, HaffLawSmoothSpheres) {
   const double tau_end = 6.0;
   engine.run(kNever, static_cast<std::uint64_t>(tau_end * n / 2), ~0ull);
   const double T = 2 * kinetic_energy(w.state) / (3.0 * n);
-  const double tau = 2.0 * engine.log.collisions() / n;
+  const double tau = 2.0 * engine.stats.collisions / n;
   EXPECT_NEAR(std::log(T / T0) / tau, -(1 - e * e) / 3, 0.03 * (1 - e * e) / 3);
   // In time: T(t) = T0 / (1 + t/t0)^2, 1/t0 = (1 - e^2) Gamma_E(T0) / 6 with
   // Gamma_E = 4 n sigma^2 g(sigma+) sqrt(pi T / m) (Enskog, CS contact value).
@@ -52,7 +52,7 @@ TEST(Cooling, RoughSpheresTwoTemperatures) {
   double tau = 0;
   for (double tau_end : {1.0, 3.0, 6.0}) {
     engine.run(kNever, static_cast<std::uint64_t>(tau_end * n / 2), ~0ull);
-    const double target = 2.0 * engine.log.collisions() / n;
+    const double target = 2.0 * engine.stats.collisions / n;
     const int steps = 10000;
     const double h = (target - tau) / steps;
     for (int k = 0; k < steps; ++k) {  // explicit midpoint

@@ -18,18 +18,19 @@ struct GasResult {
 GasResult run_gas(int n, double phi, std::uint64_t equilibrate, std::uint64_t collisions) {
   Scene scene = periodic_scene(n, phi);
   World w = packed_world(scene);
-  Engine<Smooth<ConstantRestitution>> engine(w.geometry, w.state, {{1.0}});
+  Engine<Smooth<ConstantRestitution>, ObserverSet<Virial>> engine(w.geometry, w.state, {{1.0}});
+  const double& virial = engine.observers.get<Virial>().sum;
   engine.start(0.0);
   engine.run(kNever, equilibrate, ~0ull);
   const double E0 = kinetic_energy(w.state);
-  const double t0 = engine.now(), virial0 = engine.log.virial;
-  const std::uint64_t c0 = engine.log.collisions();
+  const double t0 = engine.now(), virial0 = virial;
+  const std::uint64_t c0 = engine.stats.collisions;
   engine.run(kNever, equilibrate + collisions, ~0ull);
   const double t = engine.now() - t0;
   const double T = 2 * kinetic_energy(w.state) / (3.0 * n);
   GasResult r;
-  r.Z = 1 + (engine.log.virial - virial0) / (3.0 * n * T * t);
-  const double gamma = 2.0 * (engine.log.collisions() - c0) / (n * t);  // collisions per grain per second
+  r.Z = 1 + (virial - virial0) / (3.0 * n * T * t);
+  const double gamma = 2.0 * (engine.stats.collisions - c0) / (n * t);  // collisions per grain per second
   r.Z_from_rate = 1 + gamma * scene.diameter / 6 * std::sqrt(M_PI / T);
   r.drift_per_million = std::abs(kinetic_energy(w.state) - E0) / E0 / (collisions / 1e6);
   for (int i = 0; i < n; ++i) r.vx.push_back(w.state.v(0, i) / std::sqrt(T));
@@ -96,17 +97,20 @@ TEST(ElasticGas, FreeTimesTileEachGrainsTimelineAndCostNothingWhenOff) {
   engine.run(kNever, 200000, ~0ull);
   // Neither TC nor free times asked for: no grain's last collision was kept.
   for (int i = 0; i < n; ++i) ASSERT_EQ(w.state.last_collision[i], -kNever) << "grain " << i;
-  EXPECT_EQ(engine.log.free_times.samples, 0u);
 
+  // The same gas on, with the free-time observer from t0.
   const double t0 = engine.now();
-  const std::uint64_t c0 = engine.log.collisions();
-  engine.log.free_times_from = t0;
-  engine.run(kNever, c0 + 400000, ~0ull);  // 800 collisions a grain
-  const double t = engine.now() - t0;
-  const double gamma = 2.0 * double(engine.log.collisions() - c0) / (n * t);
-  const auto& h = engine.log.free_times;
+  using Observers = ObserverSet<FreeTimes>;
+  Engine<Smooth<ConstantRestitution>, Observers> counted(w.geometry, w.state, {{1.0}}, std::nullopt, kDefaultSkin,
+                                                         Observers(FreeTimes(t0, n)));
+  counted.start(t0);
+  counted.run(kNever, 400000, ~0ull);  // 800 collisions a grain
+  const double t = counted.now() - t0;
+  const std::uint64_t collisions = counted.stats.collisions;
+  const double gamma = 2.0 * double(collisions) / (n * t);
+  const auto& h = counted.observers.get<FreeTimes>().free_times;
   // The first collision of each grain after t0 has no free time before it.
-  EXPECT_EQ(h.samples, 2 * (engine.log.collisions() - c0) - n);
+  EXPECT_EQ(h.samples, 2 * collisions - n);
   EXPECT_NEAR(h.mean() * gamma, 1.0, 0.01);
   std::uint64_t binned = 0;
   for (const std::uint64_t c : h.counts) binned += c;

@@ -11,7 +11,7 @@ using namespace granular::testing;
 
 namespace {
 
-using SlidingEngine = Engine<Smooth<ConstantRestitution>, true>;
+using SlidingEngine = Engine<Smooth<ConstantRestitution>, ObserverSet<Counts, Virial, VirialTensor, Dissipation>, true>;
 
 Scene sheared_scene(int n, double phi, double e, double gamma) {
   nlohmann::json j = {{"name", "le"},
@@ -64,7 +64,7 @@ TEST(LeesEdwards, NoPairPassesThroughAnotherAcrossTheSlidingSide) {
   }
   EXPECT_GT(closest, 1 - 1e-9);
   EXPECT_GT(engine.epoch(), 100);  // the slide went round the box a few times
-  EXPECT_GT(engine.log.grain_grain, 100000u);
+  EXPECT_GT(engine.observers.get<Counts>().grain_grain, 100000u);
 }
 
 TEST(LeesEdwards, PeculiarMomentumStaysZero) {
@@ -88,12 +88,13 @@ TEST(LeesEdwards, DissipationIsTheEnergyCollisionsTake) {
   // Without shear the images stand still: the grains' energy falls by exactly what is logged.
   Scene scene = periodic_scene(1000, 0.3, 0.8, {{"friction", 0.5}, {"beta0", 0.3}});
   World w = packed_world(scene);
-  Engine<Walton<ConstantRestitution>> engine(w.geometry, w.state, {{0.8}, 0.5, 0.3});
+  Engine<Walton<ConstantRestitution>, ObserverSet<Dissipation>> engine(w.geometry, w.state, {{0.8}, 0.5, 0.3});
+  const double& dissipated = engine.observers.get<Dissipation>().sum;
   engine.start(0.0);
   const double before = kinetic_energy(w.state);
   engine.run(kNever, 200000, ~0ull);
-  EXPECT_NEAR(before - kinetic_energy(w.state), engine.log.dissipated, 1e-9 * before);
-  EXPECT_GT(engine.log.dissipated, 0.5 * before);
+  EXPECT_NEAR(before - kinetic_energy(w.state), dissipated, 1e-9 * before);
+  EXPECT_GT(dissipated, 0.5 * before);
 }
 
 TEST(LeesEdwards, ShearWorkBalancesDissipationAndPressureFollowsEnskog) {
@@ -103,8 +104,10 @@ TEST(LeesEdwards, ShearWorkBalancesDissipationAndPressureFollowsEnskog) {
   SlidingEngine engine(w.geometry, w.state, {{e}});
   engine.start(0.0);
   engine.run(20.0, ~0ull, ~0ull);  // to the steady state
-  const Eigen::Matrix3d virial0 = engine.log.virial_tensor;
-  const double dissipated0 = engine.log.dissipated, t0 = engine.now();
+  const Eigen::Matrix3d& virial = engine.observers.get<VirialTensor>().sum;
+  const double& dissipated = engine.observers.get<Dissipation>().sum;
+  const Eigen::Matrix3d virial0 = virial;
+  const double dissipated0 = dissipated, t0 = engine.now();
   double kinetic_zx = 0, temperature = 0;
   int samples = 0;
   const State& s = w.state;
@@ -120,12 +123,12 @@ TEST(LeesEdwards, ShearWorkBalancesDissipationAndPressureFollowsEnskog) {
   kinetic_zx /= samples;
   temperature /= samples;
   // Per unit mass: the shear works at -gamma P_zx V, the collisions dissipate D.
-  const double P_zx_volume = kinetic_zx + (engine.log.virial_tensor - virial0)(2, 0) / span;
-  const double dissipation = (engine.log.dissipated - dissipated0) / span;
+  const double P_zx_volume = kinetic_zx + (virial - virial0)(2, 0) / span;
+  const double dissipation = (dissipated - dissipated0) / span;
   EXPECT_NEAR(-gamma * P_zx_volume / dissipation, 1.0, 0.03);
   // p = n T (1 + 2 (1 + e) phi g0), g0 of Carnahan-Starling: within a few per cent at phi 0.3
   // (docs/REFERENCES.md, "Enskog collision rate").
-  const double trace = (engine.log.virial_tensor - virial0).trace() / span;
+  const double trace = (virial - virial0).trace() / span;
   const double Z = 1 + trace / (3.0 * s.grains * temperature);
   EXPECT_NEAR(Z / (1 + 2 * (1 + e) * phi * cs_contact(phi)), 1.0, 0.06);
 }

@@ -21,7 +21,7 @@ TEST(Robustness, NoOverlapAfterTenMillionCollisionsAtPhi060) {
     engine.run(kNever, (block + 1) * 1000000ull, ~0ull);
     worst = std::max(worst, largest_overlap(w, scene.diameter, engine.now()));
   }
-  EXPECT_EQ(engine.log.collisions(), 10000000u);
+  EXPECT_EQ(engine.stats.collisions, 10000000u);
   EXPECT_LT(worst, 1e-10);
   EXPECT_LT(std::abs(kinetic_energy(w.state) / E0 - 1), 1e-9);
 }

@@ -26,11 +26,11 @@ TEST(EngineCollision, RoughPairConservesMomentaAndHitsAtContact) {
   };
   const Vec3 P0 = s.v.col(0) + s.v.col(1);
   const double E0 = kinetic_energy(s);
-  Engine<Walton<ConstantRestitution>> engine(w.geometry, s, {{1.0}, 1e9, 1.0});
+  Engine<Walton<ConstantRestitution>, ObserverSet<Counts>> engine(w.geometry, s, {{1.0}, 1e9, 1.0});
   engine.start(0.0);
   const Vec3 L0 = L(0.0);
   engine.run(kNever, 1, ~0ull);
-  ASSERT_EQ(engine.log.grain_grain, 1u);
+  ASSERT_EQ(engine.observers.get<Counts>().grain_grain, 1u);
   const double T = engine.now();
   EXPECT_NEAR((s.position_at(0, T) - s.position_at(1, T)).norm(), sigma, 1e-12);
   EXPECT_LT((Vec3(s.v.col(0) + s.v.col(1)) - P0).norm(), 1e-14);
@@ -53,11 +53,13 @@ TEST(EngineCollision, GrainOnMovingWallHemisphere) {
   State& s = w.state;
   s.r.col(0) = Vec3(0.525, 0.525, 0.3);
   s.v.col(0) = Vec3(0, 0, -1);
-  Engine<Smooth<ConstantRestitution>> engine(w.geometry, s, {{0.8}});
+  using Observers = ObserverSet<Counts, WallMomentum>;
+  Engine<Smooth<ConstantRestitution>, Observers> engine(w.geometry, s, {{0.8}}, std::nullopt, kDefaultSkin,
+                                                        Observers(Counts{}, WallMomentum(s, 0.5 * scene.box.z())));
   engine.start(0.0);
   engine.run(kNever, 1, ~0ull);
-  ASSERT_EQ(engine.log.collisions(), 1u);
-  EXPECT_EQ(engine.log.grain_wall, 1u);
+  ASSERT_EQ(engine.stats.collisions, 1u);
+  EXPECT_EQ(engine.observers.get<Counts>().grain_wall, 1u);
   // It hit the bottom wall (moving at -U): find the hemisphere and check g_n' = -e g_n.
   const double T = engine.now();
   int hit = -1;
@@ -69,7 +71,7 @@ TEST(EngineCollision, GrainOnMovingWallHemisphere) {
   EXPECT_NEAR((Vec3(s.v.col(0)) - U).dot(n), -0.8 * (Vec3(0, 0, -1) - U).dot(n), 1e-12);
   EXPECT_DOUBLE_EQ(U.x(), -1.0);  // the wall is untouched
   // The momentum the grain took is booked on the bottom wall.
-  EXPECT_LT((engine.log.wall_momentum[0] - (Vec3(s.v.col(0)) - Vec3(0, 0, -1))).norm(), 1e-14);
+  EXPECT_LT((engine.observers.get<WallMomentum>().sum[0] - (Vec3(s.v.col(0)) - Vec3(0, 0, -1))).norm(), 1e-14);
 }
 
 // Two grains closing through the corner of the box, so that each sees the
@@ -86,10 +88,10 @@ TEST(EngineCollision, PairThroughTheCornerImageHitsOnTime) {
   s.r.col(1) = Vec3(1.05 - a, 1.05 - a, 1.05 - a);
   s.v.col(0) = Vec3(-0.5, -0.5, -0.5);
   s.v.col(1) = Vec3(0.5, 0.5, 0.5);
-  Engine<Smooth<ConstantRestitution>> engine(w.geometry, s, {{1.0}});
+  Engine<Smooth<ConstantRestitution>, ObserverSet<Counts>> engine(w.geometry, s, {{1.0}});
   engine.start(0.0);
   engine.run(kNever, 1, ~0ull);
-  ASSERT_EQ(engine.log.grain_grain, 1u);
+  ASSERT_EQ(engine.observers.get<Counts>().grain_grain, 1u);
   EXPECT_GE(engine.stats.neighbourhood_updates, 2u);  // both renewed before they met
   EXPECT_NEAR(engine.now(), (gap - sigma) / std::sqrt(3.0), 1e-13);
   const double T = engine.now();
@@ -108,15 +110,17 @@ TEST(EngineCollision, ALonePairMeetsAgainAndAgain) {
   s.r.col(1) = Vec3(0.7, 0.5, 0.5);
   s.v.col(0) = Vec3(0.5, 0, 0);
   s.v.col(1) = Vec3(-0.5, 0, 0);
-  Engine<Smooth<ConstantRestitution>> engine(w.geometry, s, {{1.0}});
-  engine.log.free_times_from = 0;
+  using Observers = ObserverSet<FreeTimes>;
+  Engine<Smooth<ConstantRestitution>, Observers> engine(w.geometry, s, {{1.0}}, std::nullopt, kDefaultSkin,
+                                                        Observers(FreeTimes(0, s.grains)));
+  const FreeTimes& log = engine.observers.get<FreeTimes>();
   engine.start(0.0);
   engine.run(kNever, 5, ~0ull);
-  EXPECT_EQ(engine.log.impulses.samples, 5u);
-  EXPECT_EQ(engine.log.repeats, 4u);
-  EXPECT_NEAR(engine.log.impulses.sum, 5 * 1.0, 1e-12);
-  EXPECT_EQ(engine.log.repeat_free_times.samples, 8u);  // both grains' free times
-  EXPECT_EQ(engine.log.free_times.samples, 8u);
-  EXPECT_NEAR(engine.log.counted_virial, 5 * s.diameter * 1.0, 1e-12);
-  EXPECT_NEAR(engine.log.repeat_virial, 4 * s.diameter * 1.0, 1e-12);
+  EXPECT_EQ(log.impulses.samples, 5u);
+  EXPECT_EQ(log.repeats, 4u);
+  EXPECT_NEAR(log.impulses.sum, 5 * 1.0, 1e-12);
+  EXPECT_EQ(log.repeat_free_times.samples, 8u);  // both grains' free times
+  EXPECT_EQ(log.free_times.samples, 8u);
+  EXPECT_NEAR(log.counted_virial, 5 * s.diameter * 1.0, 1e-12);
+  EXPECT_NEAR(log.repeat_virial, 4 * s.diameter * 1.0, 1e-12);
 }

@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "granular/collision_log.hpp"
+#include "granular/log_histogram.hpp"
 
 using namespace granular;
 

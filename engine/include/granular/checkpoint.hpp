@@ -1,11 +1,12 @@
 #pragma once
 // A checkpoint is the whole state of a run, exactly: particles with their
 // local times, the neighbourhoods (the lists follow from them), every pending event, the
-// collision log and the recorder. Taking one changes nothing, so a resumed
-// run ends bit-identical to an uninterrupted one.
+// engine's counts, each observer's fields (in a group of its own) and the recorder. Taking one changes nothing, so a
+// resumed run ends bit-identical to an uninterrupted one.
 #include <string>
 
 #include "granular/engine.hpp"
+#include "granular/free_times.hpp"
 #include "granular/h5.hpp"
 #include "granular/recorder.hpp"
 
@@ -14,27 +15,62 @@ namespace granular {
 // Everything but the engine's template-specific part.
 void save_state(const h5::File& f, const State& s);
 void load_state(const h5::File& f, State& s);
-void save_log(const h5::File& f, const CollisionLog& log, const EngineStats& stats);
-void load_log(const h5::File& f, CollisionLog& log, EngineStats& stats);
+void save_stats(const h5::File& f, const EngineStats& stats);
+void load_stats(const h5::File& f, EngineStats& stats);
 void save_neighbourhoods(const h5::File& f, const Neighbourhoods& near);
 void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::VectorXd& reach);
 void save_events(const h5::File& f, const std::vector<Event>& events);
 std::vector<Event> load_events(const h5::File& f);
+
+// Where an observer's fields go: /checkpoint/observers/NAME/FIELD.
+inline std::string observer_group(const char* name) { return std::string("/checkpoint/observers/") + name + "/"; }
+
+// An observer's fields (O::fields) into, and out of, its group; a stored field of the wrong
+// size is an InputError.
+struct FieldWriter {
+  const h5::File& f;
+  std::string group;
+  void operator()(const char* name, std::uint64_t v) const;
+  void operator()(const char* name, double v) const;
+  void operator()(const char* name, const Eigen::Matrix3d& m) const;
+  void operator()(const char* name, const std::array<Vec3, 2>& v) const;
+  void operator()(const char* name, const LogHistogram& h) const;
+  void operator()(const char* name, const FreeTimes::Partners& met) const;
+};
+struct FieldReader {
+  const h5::File& f;
+  std::string group;
+  void operator()(const char* name, std::uint64_t& v) const;
+  void operator()(const char* name, double& v) const;
+  void operator()(const char* name, Eigen::Matrix3d& m) const;
+  void operator()(const char* name, std::array<Vec3, 2>& v) const;
+  void operator()(const char* name, LogHistogram& h) const;
+  void operator()(const char* name, FreeTimes::Partners& met) const;
+};
+
+template <class Set>
+void save_observers(const h5::File& f, const Set& set) {
+  set.each([&]<class O>(const O& o) { O::fields(o, FieldWriter{f, observer_group(O::name)}); });
+}
+template <class Set>
+void load_observers(const h5::File& f, Set& set) {
+  set.each([&]<class O>(O& o) { O::fields(o, FieldReader{f, observer_group(O::name)}); });
+}
 
 // A checkpoint being written is CHECKPOINT + this + the writer's pid.
 inline constexpr const char* kCheckpointWriting = ".writing-";
 
 // Writes atomically (temporary name, then rename). Throws OutputError (the
 // previous checkpoint intact) when the file cannot be written.
-template <class Rule, bool kSliding>
-void save_checkpoint(const std::string& path, const std::string& scene_json, const Engine<Rule, kSliding>& engine,
-                     const Recorder& recorder, double cpu_seconds);
+template <class Rule, class Observers, bool kSliding>
+void save_checkpoint(const std::string& path, const std::string& scene_json,
+                     const Engine<Rule, Observers, kSliding>& engine, const Recorder& recorder, double cpu_seconds);
 
 // Returns the CPU seconds spent before the checkpoint. Throws InputError if
 // the checkpoint belongs to another scene.
-template <class Rule, bool kSliding>
-double load_checkpoint(const std::string& path, const std::string& scene_json, Engine<Rule, kSliding>& engine,
-                       State& state, Recorder& recorder);
+template <class Rule, class Observers, bool kSliding>
+double load_checkpoint(const std::string& path, const std::string& scene_json,
+                       Engine<Rule, Observers, kSliding>& engine, State& state, Recorder& recorder);
 
 }  // namespace granular
 

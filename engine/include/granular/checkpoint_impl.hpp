@@ -10,9 +10,9 @@
 
 namespace granular {
 
-template <class Rule, bool kSliding>
-void save_checkpoint(const std::string& path, const std::string& scene_json, const Engine<Rule, kSliding>& engine,
-                     const Recorder& recorder, double cpu_seconds) {
+template <class Rule, class Observers, bool kSliding>
+void save_checkpoint(const std::string& path, const std::string& scene_json,
+                     const Engine<Rule, Observers, kSliding>& engine, const Recorder& recorder, double cpu_seconds) {
   // Unique to this process; a complete file replaces the old checkpoint only
   // by the rename, so a failure anywhere leaves the previous one as it was.
   const std::string temporary = path + kCheckpointWriting + std::to_string(::getpid());
@@ -26,7 +26,8 @@ void save_checkpoint(const std::string& path, const std::string& scene_json, con
     save_state(f, engine.state());
     save_neighbourhoods(f, engine.neighbourhoods());
     save_events(f, engine.queue().events());
-    save_log(f, engine.log, engine.stats);
+    save_stats(f, engine.stats);
+    save_observers(f, engine.observers);
     recorder.save(f, "/checkpoint/recorder");
     seal(f, "/checkpoint");  // last: resume checks it before using anything
     f.finish();
@@ -37,9 +38,9 @@ void save_checkpoint(const std::string& path, const std::string& scene_json, con
   }
 }
 
-template <class Rule, bool kSliding>
-double load_checkpoint(const std::string& path, const std::string& scene_json, Engine<Rule, kSliding>& engine,
-                       State& state, Recorder& recorder) {
+template <class Rule, class Observers, bool kSliding>
+double load_checkpoint(const std::string& path, const std::string& scene_json,
+                       Engine<Rule, Observers, kSliding>& engine, State& state, Recorder& recorder) {
   h5::File f = h5::File::open(path);
   if (h5::read_attr_string(f, "/checkpoint", "scene_json") != scene_json)
     throw InputError(path +
@@ -57,7 +58,8 @@ double load_checkpoint(const std::string& path, const std::string& scene_json, E
     throw InputError(path + ": /checkpoint@epoch: " + std::to_string(epoch) +
                      " does not hold /checkpoint@now; expected the Lees-Edwards epoch of the checkpoint's time");
   }
-  load_log(f, engine.log, engine.stats);
+  load_stats(f, engine.stats);
+  load_observers(f, engine.observers);
   recorder.load(f, "/checkpoint/recorder");
   return h5::read_attr_double(f, "/checkpoint", "cpu_seconds");
 }

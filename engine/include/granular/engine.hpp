@@ -1,7 +1,9 @@
 #pragma once
 // The event loop: one earliest event per particle in a queue, invalidated by
 // per-particle counters, never by searching the queue. A template over the
-// collision rule, so a smooth scene runs without a single spin operation.
+// collision rule, so a smooth scene runs without a single spin operation,
+// and over the observers (observers.hpp), so a scene pays only for the
+// measurements it asks for.
 // Partners come from neighbourhood lists (neighbourhoods.hpp); the cells are
 // only used to rebuild a particle's list when it leaves its neighbourhood.
 // During run() the engine works on its own copy of positions, times,
@@ -20,26 +22,26 @@
 #include <stdexcept>
 
 #include "granular/cells.hpp"
-#include "granular/collision_log.hpp"
 #include "granular/collision_rules.hpp"
 #include "granular/event_queue.hpp"
 #include "granular/geometry.hpp"
 #include "granular/neighbourhoods.hpp"
+#include "granular/observers.hpp"
 #include "granular/prediction.hpp"
 
 namespace granular {
 
 struct EngineStats {
-  std::uint64_t events = 0, neighbourhood_updates = 0, stale = 0;
+  std::uint64_t events = 0, neighbourhood_updates = 0, stale = 0, collisions = 0;
 };
 
 enum class StopReason { Time, Collisions, Budget };
 
-template <class Rule, bool kSliding = false>
+template <class Rule, class Observers = ObserverSet<>, bool kSliding = false>
 class Engine {
  public:
   Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc = std::nullopt,
-         double skin = kDefaultSkin);
+         double skin = kDefaultSkin, Observers observers = Observers());
 
   // Moves every particle to time T, builds the neighbourhoods and predicts every event.
   void start(double T);
@@ -74,7 +76,7 @@ class Engine {
   std::int64_t epoch() const { return epoch_; }
   double slide_offset() const { return slide_start_ + geometry_.slide_speed * (now_ - epoch_start_); }
 
-  CollisionLog log;
+  Observers observers;
   EngineStats stats;
 
  private:
@@ -124,57 +126,13 @@ class Engine {
   }
   // The time of a grain's last collision is kept only for a scene that reads it (TC, free
   // times): elsewhere it would be a cache line written at every collision for nothing.
-  bool keeps_last_collision() const { return tc_ || log.free_times_from < kNever; }
+  bool keeps_last_collision() const { return tc_.has_value() || Observers::reads_last_collision; }
+  // After the observers saw the collision.
   void note_collision(int a) {
-    if (keeps_last_) {
-      if (now_ >= log.free_times_from && state_.last_collision[a] > -kNever)
-        log.free_times.add(now_ - state_.last_collision[a]);
-      state_.last_collision[a] = now_;
-    }
+    if (keeps_last_) state_.last_collision[a] = now_;
     ++flight_[a].counter;
   }
   bool tc_elastic(int a) const { return tc_ && now_ - state_.last_collision[a] < *tc_; }
-  // Kinetic energy (spin included) the grains gain from impulse dp at a contact point moving at g
-  // (relative, before): the impulse times the contact's mean velocity, dp . (g + g') / 2, so the
-  // same in every frame. `half_inverse_mass` 1 between grains, 1/2 against a wall (unit masses).
-  static double energy_gain(const Vec3& dp, const Vec3& g, const Vec3& n, double half_inverse_mass) {
-    double gain = dp.dot(g) + half_inverse_mass * dp.squaredNorm();
-    if constexpr (Rule::has_spin) {  // the tangential impulse spins both grains up
-      const double normal = dp.dot(n);
-      gain += half_inverse_mass * (dp.squaredNorm() - normal * normal) / kSolidSphereQ;
-    }
-    return gain;
-  }
-  // Before note_collision, where the scene counts free times: whether a collision is a repeat (the
-  // pair met among the last kRemembered collisions of a), and from free_times_from on its impulse,
-  // the time since the pair last met and the virial; `pair` when b is a grain.
-  void note_partners(int a, int b, bool pair, const Vec3& dr, const Vec3& dp) {
-    double since = -1;
-    for (const State::Met& m : state_.met[a])
-      if (m.partner == b) since = now_ - m.time;
-    remember(a, b);
-    if (pair) remember(b, a);
-    if (now_ < log.free_times_from) return;
-    const double impulse = dp.norm();
-    log.impulses.add(impulse);
-    if (pair) log.counted_virial += dr.dot(dp);
-    if (since < 0) return;
-    ++log.repeats;
-    log.repeat_impulses.add(impulse);
-    log.repeat_gaps.add(since);
-    // The free times this collision ends, one of each grain, as free_times counts them.
-    for (const int g : {a, pair ? b : -1})
-      if (g >= 0 && state_.last_collision[g] > -kNever) log.repeat_free_times.add(now_ - state_.last_collision[g]);
-    if (pair) log.repeat_virial += dr.dot(dp);
-  }
-  // a met b now: b goes first in a's list of recent partners.
-  void remember(int a, int b) {
-    auto& met = state_.met[a];
-    int k = 0;
-    while (k < State::kRemembered - 1 && met[k].partner != b) ++k;
-    for (; k > 0; --k) met[k] = met[k - 1];
-    met[0] = State::Met{b, now_};
-  }
 
   Geometry geometry_;
   State& state_;
@@ -201,9 +159,16 @@ class Engine {
 // (centres in the planes) are inside.
 CellGrid make_cells(const Geometry& g, double diameter, double width, int particles);
 
-template <class Rule, bool kSliding>
-Engine<Rule, kSliding>::Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc, double skin)
-    : geometry_(geometry), state_(state), rule_(rule), tc_(tc), skin_(skin * state.diameter), sigma_(state.diameter) {
+template <class Rule, class Observers, bool kSliding>
+Engine<Rule, Observers, kSliding>::Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc,
+                                          double skin, Observers observers)
+    : observers(std::move(observers)),
+      geometry_(geometry),
+      state_(state),
+      rule_(rule),
+      tc_(tc),
+      skin_(skin * state.diameter),
+      sigma_(state.diameter) {
   // Two neighbourhoods that overlap are at most one diameter and a skin apart.
   cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
   near_.reset(state_.size());
@@ -223,8 +188,8 @@ Engine<Rule, kSliding>::Engine(const Geometry& geometry, State& state, Rule rule
   }
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::set_epoch(std::int64_t k) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::set_epoch(std::int64_t k) {
   epoch_ = k;
   epoch_start_ = epoch_time(k);
   epoch_end_ = epoch_time(k + 1);
@@ -237,8 +202,8 @@ void Engine<Rule, kSliding>::set_epoch(std::int64_t k) {
   slide_cells();
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::next_epoch() {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::next_epoch() {
   now_ = epoch_end_;
   set_epoch(epoch_ + 1);
   // Only lists of the boundary layers hold pairs across z: a cell is as wide as two reaches.
@@ -255,21 +220,21 @@ void Engine<Rule, kSliding>::next_epoch() {
   for (const int i : boundary_) predict(i);
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::wrap_sliding(int i) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::wrap_sliding(int i) {
   Flight& f = flight_[i];
   if (geometry_.wrap_sliding(f.r, f.v, state_.image.col(i), slide_offset())) ++f.counter;
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::set_growth(double sigma, double rate) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::set_growth(double sigma, double rate) {
   sigma_ = sigma;
   sigma_time_ = now_;
   growth_ = rate;
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::start(double T) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::start(double T) {
   now_ = T;
   sigma_time_ = T;
   if constexpr (kSliding) set_epoch(static_cast<std::int64_t>(std::floor(T / epoch_length_)));
@@ -286,9 +251,9 @@ void Engine<Rule, kSliding>::start(double T) {
   for (int i = 0; i < state_.size(); ++i) predict(i);
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach,
-                                     std::vector<Event> events, std::int64_t epoch) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach,
+                                                std::vector<Event> events, std::int64_t epoch) {
   now_ = now;
   if constexpr (kSliding) {
     if (!(epoch >= 0 && epoch_time(epoch) <= now && now <= epoch_time(epoch + 1)))
@@ -300,8 +265,8 @@ void Engine<Rule, kSliding>::restore(double now, const Eigen::Matrix3Xd& centre,
   rebuild(std::move(events));
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::rebuild(std::vector<Event> events) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::rebuild(std::vector<Event> events) {
   cells_ = make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size());
   slide_cells();
   near_.clear_lists();
@@ -312,8 +277,8 @@ void Engine<Rule, kSliding>::rebuild(std::vector<Event> events) {
 
 // Links i with every particle whose neighbourhood overlaps its own; with
 // `all` false only with those of higher index (building every list at once).
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::link_near(int i, bool all) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::link_near(int i, bool all) {
   std::array<CellGrid::Around, CellGrid::kMostAround> around;
   const int cells = cells_.around(cells_.cell_of(i), around);
   // Plain pointers and locals: the scan is a third of the run time, and the compiler cannot keep
@@ -344,8 +309,8 @@ void Engine<Rule, kSliding>::link_near(int i, bool all) {
   for (const std::int32_t* p = first; p < out; ++p) near_.link(i, Near::partner(*p), Near::image(*p));
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::renew(int i) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::renew(int i) {
   sync(i);
   if constexpr (kSliding) wrap_sliding(i);
   else geometry_.wrap(flight_[i].r, state_.image.col(i));
@@ -356,8 +321,8 @@ void Engine<Rule, kSliding>::renew(int i) {
   predict(i);
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::rescale(double factor) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::rescale(double factor) {
   for (int i = 0; i < state_.size(); ++i) sync(i);  // predict() reads positions at now()
   for (int i = 0; i < state_.grains; ++i) {
     flight_[i].v *= factor;
@@ -369,8 +334,8 @@ void Engine<Rule, kSliding>::rescale(double factor) {
 }
 
 // Particle i must be at now() (synced); its partners are moved on the fly.
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::predict(int i) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::predict(int i) {
   const Vec3 ri = flight_[i].r, vi = flight_[i].v;
   const double sigma = contact_distance();
   // Leaving the neighbourhood: |d + v t| + sigma(t) / 2 = reach.
@@ -415,11 +380,12 @@ void Engine<Rule, kSliding>::predict(int i) {
   queue_.set(i, best);
 }
 
-template <class Rule, bool kSliding>
-StopReason Engine<Rule, kSliding>::process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events) {
+template <class Rule, class Observers, bool kSliding>
+StopReason Engine<Rule, Observers, kSliding>::process_events(double until, std::uint64_t max_collisions,
+                                                             std::uint64_t max_events) {
   keeps_last_ = keeps_last_collision();
   for (std::uint64_t n = 0; n < max_events; ++n) {
-    if (log.collisions() >= max_collisions) return StopReason::Collisions;
+    if (stats.collisions >= max_collisions) return StopReason::Collisions;
     const int i = queue_.top();
     const Event e = queue_.event(i);
     if constexpr (kSliding) {
@@ -439,8 +405,8 @@ StopReason Engine<Rule, kSliding>::process_events(double until, std::uint64_t ma
   return StopReason::Budget;
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::process(int i, const Event& e) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::process(int i, const Event& e) {
   switch (e.kind) {
     case EventKind::Pair: {
       const int j = e.partner;
@@ -476,8 +442,8 @@ void Engine<Rule, kSliding>::process(int i, const Event& e) {
   }
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::collide(int a, int b) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::collide(int a, int b) {
   const bool wall = state_.is_wall(b);
   Flight &fa = flight_[a], &fb = flight_[b];
   Vec3 dr = fa.r - fb.r, g = fa.v - fb.v;  // g: the contact's relative velocity, spin to come
@@ -497,7 +463,6 @@ void Engine<Rule, kSliding>::collide(int a, int b) {
   }
   const bool elastic = tc_elastic(a) || (!wall && tc_elastic(b));
   const Vec3 dp = rule_.impulse(n, g, wall ? 1.0 : 0.5, growth_, elastic);
-  log.dissipated -= energy_gain(dp, g, n, wall ? 0.5 : 1.0);
   fa.v += dp;
   if (!wall) fb.v -= dp;
   if constexpr (Rule::has_spin) {
@@ -505,33 +470,26 @@ void Engine<Rule, kSliding>::collide(int a, int b) {
     state_.w.col(a) += dw;
     if (!wall) state_.w.col(b) += dw;
   }
-  if (keeps_last_) note_partners(a, b, !wall, dr, dp);
+  const Contact<Rule::has_spin> contact{now_, a, b, dr, n, g, dp, state_};
+  if (wall) observers.on_wall(contact);
+  else observers.on_pair(contact);
+  ++stats.collisions;
   note_collision(a);
-  if (wall) {
-    ++log.grain_wall;
-    log.wall_momentum[fb.r.z() > 0.5 * geometry_.box.z() ? 1 : 0] += dp;
-  } else {
-    ++log.grain_grain;
-    log.virial += dr.dot(dp);
-    if constexpr (kSliding) log.virial_tensor.noalias() += dr * dp.transpose();
-    note_collision(b);
-  }
+  if (!wall) note_collision(b);
 }
 
-template <class Rule, bool kSliding>
-void Engine<Rule, kSliding>::hit_plane(int a, int side) {
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::hit_plane(int a, int side) {
   const Vec3 n = side == 0 ? Vec3::UnitZ() : Vec3(-Vec3::UnitZ());
   Flight& f = flight_[a];
   Vec3 g = f.v - geometry_.wall_velocity[side];
   if constexpr (Rule::has_spin) g -= 0.5 * state_.diameter * Vec3(state_.w.col(a)).cross(n);
   const Vec3 dp = rule_.impulse(n, g, 1.0, 0.0, tc_elastic(a));
-  log.dissipated -= energy_gain(dp, g, n, 0.5);
   f.v += dp;
   if constexpr (Rule::has_spin) state_.w.col(a) += spin_change(n, dp, state_.diameter);
-  if (keeps_last_) note_partners(a, -2 - side, false, Vec3::Zero(), dp);
+  observers.on_plane(Contact<Rule::has_spin>{now_, a, -2 - side, Vec3::Zero(), n, g, dp, state_}, side);
+  ++stats.collisions;
   note_collision(a);
-  ++log.grain_plane;
-  log.wall_momentum[side] += dp;
 }
 
 }  // namespace granular

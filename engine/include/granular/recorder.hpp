@@ -12,12 +12,38 @@
 #include <string>
 #include <vector>
 
-#include "granular/collision_log.hpp"
+#include "granular/free_times.hpp"
 #include "granular/h5.hpp"
+#include "granular/observers.hpp"
 #include "granular/scene.hpp"
 #include "granular/state.hpp"
 
 namespace granular {
+
+// What the run's observers hold, for the recorder: each null where the scene's set has none.
+struct Observed {
+  const Counts* counts = nullptr;
+  const Virial* virial = nullptr;
+  const VirialTensor* virial_tensor = nullptr;
+  const Dissipation* dissipation = nullptr;
+  const WallMomentum* walls = nullptr;
+  const FreeTimes* free_times = nullptr;
+};
+
+template <class Set>
+Observed observed(const Set& set) {
+  Observed o;
+  auto take = [&]<class O>(const O*& p) {
+    if constexpr (Set::template has<O>) p = &set.template get<O>();
+  };
+  take(o.counts);
+  take(o.virial);
+  take(o.virial_tensor);
+  take(o.dissipation);
+  take(o.walls);
+  take(o.free_times);
+  return o;
+}
 
 class Recorder {
  public:
@@ -33,12 +59,12 @@ class Recorder {
   // The earliest pending scheduled time (kNever when nothing is left).
   double next_time() const;
   // Records everything due at T, which must be next_time().
-  void observe(double T, const State& s, const CollisionLog& log);
+  void observe(double T, const State& s, const Observed& o);
   // Writes the samples still in memory into the output (before a checkpoint).
   void flush();
 
   // Completes the output: the final state as the last snapshot, statistics.
-  void finish(const State& s, const CollisionLog& log, double T);
+  void finish(const State& s, const Observed& o, double T);
   // Exactly what is needed to go on after a checkpoint, with flush() done first.
   void save(const h5::File& f, const std::string& group) const;
   void load(const h5::File& f, const std::string& group);
@@ -47,7 +73,7 @@ class Recorder {
   double time_value(double T) const { return T / scene_.seconds_per_t_star(); }
 
  private:
-  void sample(double T, const State& s, const CollisionLog& log);
+  void sample(double T, const State& s, const Observed& o);
   void trajectory_frame(double T, const State& s);
   void snapshot(double T, const State& s);
   // What is due next, counted from what was recorded.

@@ -41,14 +41,6 @@ struct State {
   Image3 image;  // periodic images crossed, to unwrap positions
   std::vector<std::uint32_t> counter;  // bumped at every velocity change: invalidates events
   Eigen::VectorXd last_collision;  // grains: time of the last collision (-inf: none yet)
-  // Grains, where a scene counts repeat collisions: the partners of the last kRemembered collisions,
-  // latest first, and when each was met (a plane: -2 - side; none: -1).
-  static constexpr int kRemembered = 4;
-  struct Met {
-    std::int32_t partner = -1;
-    double time = 0;
-  };
-  std::vector<std::array<Met, kRemembered>> met;
 
   int size() const { return static_cast<int>(r.cols()); }
   int walls() const { return size() - grains; }

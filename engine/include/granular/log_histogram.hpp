@@ -1,15 +1,11 @@
 #pragma once
-// What collisions leave behind for the observers: counts, the collision
-// virial, the energy dissipated, the momentum each wall gives the grains, and,
-// where a scene asks for free times, per-grain free times, impulses and the
-// repeat collisions (a pair that met among a grain's last few collisions). Filled by the event loop; never read by it.
+// A log-spaced histogram: free times, impulses and the gaps between repeat
+// collisions are spread over many decades (observers.hpp, free_times.hpp).
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
-
-#include "granular/state.hpp"
 
 namespace granular {
 
@@ -69,24 +65,6 @@ struct LogHistogram {
       edge.resize(count + 8, INFINITY);
     }
   };
-};
-
-struct CollisionLog {
-  std::uint64_t grain_grain = 0, grain_wall = 0, grain_plane = 0;
-  double virial = 0;  // sum over grain-grain collisions of r_ij . dp_i (unit mass)
-  Eigen::Matrix3d virial_tensor = Eigen::Matrix3d::Zero();  // Lees-Edwards: sum of r_ij dp_i^T
-  double dissipated = 0;  // kinetic energy (with spin) the collisions took from the grains (unit mass)
-  std::array<Vec3, 2> wall_momentum{Vec3::Zero(), Vec3::Zero()};  // given to grains by bottom, top
-  double free_times_from = INFINITY;  // free times end at collisions from then on
-  LogHistogram free_times;
-  // From free_times_from on: every collision's impulse |dp|; of the repeat collisions (the pair met
-  // among the last State::kRemembered collisions of a grain) the impulses, the free times they end
-  // and the time since the pair last met; the grain-grain virial, all and of repeats.
-  LogHistogram impulses, repeat_impulses, repeat_free_times, repeat_gaps;
-  std::uint64_t repeats = 0;
-  double counted_virial = 0, repeat_virial = 0;
-
-  std::uint64_t collisions() const { return grain_grain + grain_wall + grain_plane; }
 };
 
 }  // namespace granular

@@ -1,0 +1,107 @@
+#pragma once
+// The free-time observer, where a scene asks for free times: from `from` on,
+// each grain's free times (the time between two of its collisions), every
+// collision's impulse |dp|, and the repeat collisions, a pair that met among
+// a grain's last kRemembered collisions: their impulses, the free times they
+// end, the time since the pair last met, and the grain-grain virial of all
+// collisions and of the repeats. It reads the grains' last collision times.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "granular/log_histogram.hpp"
+#include "granular/observers.hpp"
+#include "granular/prediction.hpp"
+
+namespace granular {
+
+class FreeTimes : public Observer {
+ public:
+  static constexpr const char* name = "free_times";
+  static constexpr bool reads_last_collision = true;
+  // A grain's recent partners, latest first, and when each was met (a plane: -2 - side; none: -1).
+  static constexpr int kRemembered = 4;
+  struct Met {
+    std::int32_t partner = -1;
+    double time = 0;
+  };
+  using Partners = std::vector<std::array<Met, kRemembered>>;
+
+  FreeTimes(double from, int grains) : from(from), met(static_cast<std::size_t>(grains)) {}
+
+  double from;  // the setting: counted from then on (partners are remembered from the start)
+  LogHistogram free_times, impulses, repeat_impulses, repeat_free_times, repeat_gaps;
+  std::uint64_t repeats = 0;
+  double counted_virial = 0, repeat_virial = 0;
+  Partners met;
+
+  template <class C>
+  void on_pair(const C& c) {
+    partners(c, c.b, true);
+    free_time(c, c.a);
+    free_time(c, c.b);
+  }
+  template <class C>
+  void on_wall(const C& c) {
+    partners(c, c.b, false);
+    free_time(c, c.a);
+  }
+  template <class C>
+  void on_plane(const C& c, int side) {
+    partners(c, -2 - side, false);
+    free_time(c, c.a);
+  }
+
+  template <class Self, class F>
+  static void fields(Self& self, F&& f) {
+    f("free_times", self.free_times);
+    f("impulses", self.impulses);
+    f("repeat_impulses", self.repeat_impulses);
+    f("repeat_free_times", self.repeat_free_times);
+    f("repeat_gaps", self.repeat_gaps);
+    f("repeats", self.repeats);
+    f("counted_virial", self.counted_virial);
+    f("repeat_virial", self.repeat_virial);
+    f("met", self.met);
+  }
+
+ private:
+  template <class C>
+  void free_time(const C& c, int g) {
+    const double last = c.state.last_collision[g];
+    if (c.time >= from && last > -kNever) free_times.add(c.time - last);
+  }
+  // Whether the collision is a repeat, and from `from` on its impulse, the time since the pair
+  // last met and the virial; `pair` when b is a grain.
+  template <class C>
+  void partners(const C& c, int b, bool pair) {
+    const int a = c.a;
+    double since = -1;
+    for (const Met& m : met[a])
+      if (m.partner == b) since = c.time - m.time;
+    remember(a, b, c.time);
+    if (pair) remember(b, a, c.time);
+    if (c.time < from) return;
+    const double impulse = c.dp.norm();
+    impulses.add(impulse);
+    if (pair) counted_virial += c.dr.dot(c.dp);
+    if (since < 0) return;
+    ++repeats;
+    repeat_impulses.add(impulse);
+    repeat_gaps.add(since);
+    // The free times this collision ends, one of each grain, as free_times counts them.
+    for (const int g : {a, pair ? b : -1})
+      if (g >= 0 && c.state.last_collision[g] > -kNever) repeat_free_times.add(c.time - c.state.last_collision[g]);
+    if (pair) repeat_virial += c.dr.dot(c.dp);
+  }
+  // a met b at t: b goes first in a's list of recent partners.
+  void remember(int a, int b, double t) {
+    auto& m = met[a];
+    int k = 0;
+    while (k < kRemembered - 1 && m[k].partner != b) ++k;
+    for (; k > 0; --k) m[k] = m[k - 1];
+    m[0] = Met{b, t};
+  }
+};
+
+}  // namespace granular
