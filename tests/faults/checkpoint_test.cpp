@@ -1,11 +1,13 @@
 // Hostile checkpoints: one flipped byte of the state, an event partner out
-// of range, series short by five samples, a NaN, a missing checksum. Each
+// of range, series short by five samples, a NaN, an observer's field of the
+// wrong size or out of range, a missing checksum. Each
 // must be refused by `shear --resume` with exit 2 and one line saying where
 // the checkpoint is kept, never run on; the checkpoint byte-identical after,
 // no lock left. --resume without a checkpoint says so and starts at t = 0.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "extremes/extremes.hpp"
 #include "h5_edits.hpp"
@@ -20,6 +22,7 @@ json scene() {
   json j = small_couette("checkpoint", 4, 400, 0.45, 300);
   j["run"]["snapshots"] = {{"t_star", {0.2}}};
   j["run"]["trajectory"] = {{"t_star", 0.1}};
+  j["run"]["free_times"] = true;  // every observer a Couette cell can have
   return j;
 }
 
@@ -187,8 +190,38 @@ TEST_F(Checkpoints, ResumeWithoutACheckpointSaysSo) {
 }
 
 // Last (one process runs them in order): the count, as a row of docs/STABILITY.md.
+TEST_F(Checkpoints, AnObserversFieldOfTheWrongSizeOrOutOfRangeIsRefused) {
+  // Each observer's fields are checked from its own list of them (observers.hpp, `fields`).
+  auto edit = []<class T>(const std::string& set, std::function<void(std::vector<T>&)> change) {
+    return [=](const fs::path& c) {
+      h5_edit(c, [&](hid_t f) {
+        auto v = h5_values<T>(f, set);
+        change(v);
+        h5_replace(f, set, v);
+      });
+      reseal(c, "/checkpoint");
+    };
+  };
+  const std::string g = "/checkpoint/observers/";
+  using Counts = std::vector<std::uint64_t>;
+  using Values = std::vector<double>;
+  expect_refused(spoilt("wall-nan", edit(g + "wall_momentum/sum", std::function([](Values& v) { v[4] = NAN; }))),
+                 g + "wall_momentum/sum");
+  expect_refused(spoilt("counts-two", edit(g + "counts/grain_wall", std::function([](Counts& v) { v.push_back(1); }))),
+                 g + "counts/grain_wall");
+  expect_refused(
+      spoilt("histogram-short", edit(g + "free_times/impulses/counts", std::function([](Counts& v) { v.pop_back(); }))),
+      g + "free_times/impulses/counts");
+  expect_refused(spoilt("met-beyond", edit(g + "free_times/met_partner",
+                                           std::function([](std::vector<std::int32_t>& v) { v[7] = 1 << 20; }))),
+                 g + "free_times/met_partner");
+  expect_refused(spoilt("met-later", edit(g + "free_times/met_time", std::function([](Values& v) { v[0] = 1e9; }))),
+                 g + "free_times/met_time");
+}
+
 TEST_F(Checkpoints, Summary) {
-  granular::extremes::Row row("hostile: damaged checkpoints (flipped bytes, bad indices, short series, NaN)");
+  granular::extremes::Row row(
+      "hostile: damaged checkpoints (flipped bytes, bad indices, short series, NaN, observer fields)");
   EXPECT_EQ(refused_, tried_);
   row.set_outcome(
       std::to_string(tried_) + " tried, " + std::to_string(refused_) +
