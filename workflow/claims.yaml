@@ -18,9 +18,9 @@
 - {id: g35_E, figure: "Fig 7", run: E, claim: "more pairs at r* = 3.5 in E than in C: g_E(3.5) / g_C(3.5) > 1", paper: 1.0, kind: above, measure: g_ratio_3.5}
 - {id: slope_low_E, figure: "Fig 8a", run: E, claim: "power spectrum ~ f^-0.6 at low f", paper: -0.6, tol: 0.2, kind: abs, measure: slope_low}
 - {id: slope_high_E, figure: "Fig 8a", run: E, claim: "power spectrum ~ f^-2 at high f (f > 30 Hz)", paper: -2.0, tol: 0.3, kind: abs, measure: slope_high}
-- {id: peaks_E, figure: "Fig 8a", run: E, claim: "harmonic peaks in 4 < f < 25 Hz (stick-slip): highest Welch peak over the band's median (> 3)", paper: 3.0, kind: above, measure: peak_ratio}
+- {id: peaks_E, figure: "Fig 8a", run: E, claim: "harmonic peaks in 4 < f < 25 Hz (stick-slip): highest Welch peak over the band's median (> 3)", paper: 3.0, band: [4, 25], kind: above, measure: peak_ratio}
 - {id: stft_E, figure: "Fig 8b", run: E, claim: "long-lived frequencies in the STFT, 50 < t* < 150, 4 < f < 30 Hz: fraction of segments whose strongest frequency is the overall strongest one", paper: null, kind: qualitative, measure: stft_persistence}
-- {id: crystal_top_E, figure: "Fig 9", run: E, claim: "a crystal at z in (0, 0.18): top of the largest crystal", paper: 0.18, unit: length, tol: 0.03, kind: abs, measure: crystal_z_max}
+- {id: crystal_top_E, figure: "Fig 9", run: E, claim: "a crystal at z in (0, 0.18): top of the largest crystal (and a thin layer at z in (0.2, 0.22), drawn in Fig 9, not measured)", paper: 0.18, layer: [0.2, 0.22], unit: length, tol: 0.03, kind: abs, measure: crystal_z_max}
 - {id: crystal_bottom_E, figure: "Fig 9", run: E, claim: "a crystal at z in (0, 0.18): bottom of the largest crystal", paper: 0.0, unit: length, tol: 0.03, kind: abs, measure: crystal_z_min}
 - {id: W4_E, figure: "W_l table", run: E, claim: "W4-hat of the crystal region", paper: -0.135, tol: 0.02, kind: abs, measure: W_4}
 - {id: W6_E, figure: "W_l table", run: E, claim: "W6-hat of the crystal region", paper: -0.013, tol: 0.005, kind: abs, measure: W_6}

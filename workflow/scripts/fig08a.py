@@ -37,7 +37,8 @@ ref(fit["low_band_hz"], paper.value("slope_low_E"), "tab:blue",
     f"f^{paper.value('slope_low_E'):g} (ours {fit['low_slope']:.2f} +- {fit['low_slope_error']:.2f})")
 ref(fit["high_band_hz"], paper.value("slope_high_E"), "tab:red",
     f"f^{paper.value('slope_high_E'):g} (ours {fit['high_slope']:.2f} +- {fit['high_slope_error']:.2f})")
-for x in (4, 25):
+band = paper.claim("peaks_E")["band"]
+for x in band:
     ax.axvline(x, color="0.8", ls=":", lw=0.7)
 ax.set_xlabel("f (Hz)")
 ax.set_ylabel("power of P* about its mean (P*^2 / Hz)")
@@ -45,4 +46,4 @@ ax.set_title(f"run E, {pdf['window_t_star'][0]:g} < t* < {pdf['window_t_star'][1
 ax.legend(loc="lower left", frameon=False, fontsize=8)
 style.save(fig, a, f"fits: {fit['low_band_hz'][0]:g}-{fit['low_band_hz'][1]:g} Hz and "
            f"{fit['high_band_hz'][0]:g}-{fit['high_band_hz'][1]:g} Hz; "
-           "dotted: 4 and 25 Hz (the paper's harmonic peaks)")
+           f"dotted: {band[0]:g} and {band[1]:g} Hz (the paper's band of harmonic peaks)")

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Fig 9: centres of run E projected on the (y, z) plane, coloured by crystallinity
-(ten Wolde-Frenkel). Paper: a crystal at z in (0, 0.18) and a thin layer at z in (0.2, 0.22).
+(ten Wolde-Frenkel), with the paper's crystal top and thin layer (claims.yaml, crystal_top_E).
 
 Inputs: E/order.h5"""
 import numpy as np
@@ -23,10 +23,12 @@ zmin, zmax = f["/order/frames/z_min"][()], f["/order/frames/z_max"][()]
 if len(zmax) and np.isfinite(zmax[-1]):
     ax.axhspan(zmin[-1], zmax[-1], color="tab:red", alpha=0.08, lw=0, label="largest crystal's z range")
 top = paper.value("crystal_top_E")
-for z in (top, 0.20, 0.22):  # the thin layer at 0.2-0.22 is no claim of claims.yaml: not measured
+layer = paper.claim("crystal_top_E")["layer"]  # drawn, not measured
+for z in (top, *layer):
     ax.axhline(z, color="k", ls=":", lw=0.6)
 ax.text(1.01, top / Lz, f"paper: crystal\ntop {top:g}", transform=ax.transAxes, fontsize=7, va="center")
-ax.text(1.01, 0.21 / Lz, "layer 0.2-0.22", transform=ax.transAxes, fontsize=7, va="bottom")
+ax.text(1.01, np.mean(layer) / Lz, f"layer {layer[0]:g}-{layer[1]:g}", transform=ax.transAxes, fontsize=7,
+        va="bottom")
 ax.set_xlim(0, Ly)
 ax.set_ylim(0, Lz)
 ax.set_aspect("equal")

@@ -16,6 +16,11 @@ def _claims():
         return {c["id"]: c for c in yaml.safe_load(f)}
 
 
+def claim(claim_id):
+    """The claim `claim_id` as claims.yaml states it (KeyError naming it if there is none)."""
+    return _claims()[claim_id]
+
+
 def value(claim_id):
     """The paper's number of the claim `claim_id` (KeyError naming it if there is none)."""
     claim = _claims()[claim_id]

@@ -150,15 +150,16 @@ def _slope(key):
     return m
 
 
-def m_peak_ratio(d, run):
+def m_peak_ratio(d, run, band):
     s = d.need(run, "spectra")
     if "/psd/welch/frequency_hz" in s:
         fr, P = s["/psd/welch/frequency_hz"][()], s["/psd/welch/power"][()]
     else:
         fr, P = s["/psd/frequency_hz"][()], s["/psd/power"][()]
-    m = (fr > 4) & (fr < 25)
+    lo, hi = band
+    m = (fr > lo) & (fr < hi)
     if m.sum() < 3:
-        return NAN, NAN, "too few frequencies in 4-25 Hz"
+        return NAN, NAN, f"too few frequencies in {lo:g}-{hi:g} Hz"
     k = np.argmax(P[m])
     return float(P[m][k] / np.median(P[m])), NAN, f"highest at {fr[m][k]:.3g} Hz"
 
@@ -267,7 +268,9 @@ def claims_table(d, claims):
     rows = []
     for c in claims:
         try:
-            v, err, note = MEASURES[c["measure"]](d, c["run"])
+            # A claim's band (Hz) goes to its measure with the run.
+            extra = {"band": c["band"]} if "band" in c else {}
+            v, err, note = MEASURES[c["measure"]](d, c["run"], **extra)
         except (LookupError, KeyError, ValueError, IndexError) as e:
             v, err, note = NAN, NAN, f"not available: {e}"
         word, how = verdict(c, v, err)
