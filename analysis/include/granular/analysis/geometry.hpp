@@ -8,7 +8,9 @@
 
 namespace granular::analysis {
 
-// Positions are frames of N x 3 (one row per grain).
+// Positions are frames of N x 3 (one row per grain), as the files hold them. Row-major,
+// so the bytes are those of the engine's 3 x N column-major Matrix3Xd: x y z of grain 0,
+// then of grain 1, ...; neither side transposes.
 using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 // The nearest periodic image of a separation: along a periodic side of length L,
