@@ -40,8 +40,9 @@ struct Smooth {
   static constexpr bool has_spin = false;
   Restitution restitution;
 
-  // `elastic`: the TC model switched dissipation off for this collision.
-  Vec3 impulse(const Vec3& n, const Vec3& g, double reduced, double closing, bool elastic) const {
+  // `elastic`: the TC model switched dissipation off for this collision. Inlined, as
+  // Walton's, whatever else the translation unit holds.
+  [[gnu::always_inline]] Vec3 impulse(const Vec3& n, const Vec3& g, double reduced, double closing, bool elastic) const {
     const double gn = g.dot(n) - closing;
     const double e = elastic ? 1.0 : restitution(std::abs(gn));
     return -reduced * (1 + e) * gn * n;
@@ -54,7 +55,7 @@ struct Walton {
   Restitution restitution;
   double mu = 0, beta0 = -1;
 
-  Vec3 impulse(const Vec3& n, const Vec3& g, double reduced, double closing, bool elastic) const {
+  [[gnu::always_inline]] Vec3 impulse(const Vec3& n, const Vec3& g, double reduced, double closing, bool elastic) const {
     const double gn = g.dot(n) - closing;
     const Vec3 gt = g - g.dot(n) * n;
     if (elastic) return -reduced * 2 * gn * n;  // TC: elastic and frictionless

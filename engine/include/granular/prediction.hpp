@@ -32,8 +32,9 @@ inline double pair_time(const Vec3& dr, const Vec3& dv, double sigma, double gro
 // Time until a point at d (|d| <= h) moving at v reaches the sphere of
 // radius h - shrink t about the origin. Exact without shrinking; while the
 // radius shrinks (a compression), a bound that may come early, which only
-// costs an extra update.
-inline double exit_time(const Vec3& d, const Vec3& v, double h, double shrink) {
+// costs an extra update. Inlined whatever else the translation unit holds: a call
+// costs 2 % of a collision (callgrind, a TU with many engines).
+[[gnu::always_inline]] inline double exit_time(const Vec3& d, const Vec3& v, double h, double shrink) {
   const double C = d.squaredNorm() - h * h;
   if (C >= 0) return 0.0;
   if (shrink > 0) return (h - std::sqrt(d.squaredNorm())) / (v.norm() + shrink);
