@@ -54,6 +54,23 @@ struct Observer {
   void on_plane(const C&, int /*side*/) {}
 };
 
+// An observer that sums one quantity, `sum`, its one checkpointed field.
+template <class T>
+struct Sum : Observer {
+  T sum = zero();
+  template <class Self, class F>
+  static void fields(Self& self, F&& f) {
+    f("sum", self.sum);
+  }
+
+ private:
+  static T zero() {
+    if constexpr (std::is_arithmetic_v<T>) return T{0};
+    else if constexpr (std::is_same_v<T, std::array<Vec3, 2>>) return {Vec3::Zero(), Vec3::Zero()};
+    else return T::Zero();
+  }
+};
+
 // Collisions by kind.
 struct Counts : Observer {
   static constexpr const char* name = "counts";
@@ -81,37 +98,26 @@ struct Counts : Observer {
 
 // The collision virial, sum over grain-grain collisions of r_ij . dp_i (unit mass): the
 // compressibility factor of a periodic or Lees-Edwards scene.
-struct Virial : Observer {
+struct Virial : Sum<double> {
   static constexpr const char* name = "virial";
-  double sum = 0;
   template <class C>
   void on_pair(const C& c) {
     sum += c.dr.dot(c.dp);
   }
-  template <class Self, class F>
-  static void fields(Self& self, F&& f) {
-    f("sum", self.sum);
-  }
 };
 
 // Its tensor, sum of r_ij dp_i^T: the collisional pressure tensor under Lees-Edwards.
-struct VirialTensor : Observer {
+struct VirialTensor : Sum<Eigen::Matrix3d> {
   static constexpr const char* name = "virial_tensor";
-  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   template <class C>
   void on_pair(const C& c) {
     sum.noalias() += c.dr * c.dp.transpose();
   }
-  template <class Self, class F>
-  static void fields(Self& self, F&& f) {
-    f("sum", self.sum);
-  }
 };
 
 // The kinetic energy (with spin) the collisions took from the grains, unit mass.
-struct Dissipation : Observer {
+struct Dissipation : Sum<double> {
   static constexpr const char* name = "dissipation";
-  double sum = 0;
   template <class C>
   void on_pair(const C& c) {
     sum -= energy_gain<C::spin>(c.dp, c.g, c.n, 1.0);
@@ -124,15 +130,11 @@ struct Dissipation : Observer {
   void on_plane(const C& c, int) {
     sum -= energy_gain<C::spin>(c.dp, c.g, c.n, 0.5);
   }
-  template <class Self, class F>
-  static void fields(Self& self, F&& f) {
-    f("sum", self.sum);
-  }
 };
 
 // The momentum each wall (bottom, top) gives the grains: the wall stresses. Which wall a
 // hemisphere belongs to is fixed when the walls are built (they move along x only).
-class WallMomentum : public Observer {
+class WallMomentum : public Sum<std::array<Vec3, 2>> {
  public:
   static constexpr const char* name = "wall_momentum";
   WallMomentum() = default;
@@ -140,7 +142,6 @@ class WallMomentum : public Observer {
   WallMomentum(const State& s, double mid_z) : first_(s.grains) {
     for (int i = s.grains; i < s.size(); ++i) top_.push_back(s.r(2, i) > mid_z);
   }
-  std::array<Vec3, 2> sum{Vec3::Zero(), Vec3::Zero()};
   template <class C>
   void on_wall(const C& c) {
     sum[top_[c.b - first_]] += c.dp;
@@ -148,10 +149,6 @@ class WallMomentum : public Observer {
   template <class C>
   void on_plane(const C& c, int side) {
     sum[side] += c.dp;
-  }
-  template <class Self, class F>
-  static void fields(Self& self, F&& f) {
-    f("sum", self.sum);
   }
 
  private:
