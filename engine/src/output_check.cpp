@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "granular/error.hpp"
-#include "granular/shear_run.hpp"
 
 namespace granular {
 namespace {

@@ -1,7 +1,5 @@
 #include "granular/scene.hpp"
 
-#include "granular/neighbourhoods.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -29,8 +27,8 @@ using nlohmann::json;
 // The engine's cells are a diameter and a neighbourhood skin wide, and a
 // periodic side needs three of them; under Lees-Edwards the x side five (the
 // cells seen across the sliding z side span five columns: cells.hpp).
-constexpr double kPeriodicSideDiameters = 3 * (1 + kDefaultSkin);
-constexpr double kSlidingSideDiameters = 5 * (1 + kDefaultSkin);
+constexpr double kPeriodicSideDiameters = 3 * (1 + kSceneSkin);
+constexpr double kSlidingSideDiameters = 5 * (1 + kSceneSkin);
 
 const json& resolve(const json& schema, const json& node) {
   if (node.contains("$ref")) {

@@ -1,6 +1,11 @@
 #include "granular/world.hpp"
 
+#include "granular/neighbourhoods.hpp"
+#include "granular/scene_limits.hpp"
+
 namespace granular {
+
+static_assert(kSceneSkin == kDefaultSkin, "the scene's smallest side assumes the engine's neighbourhood skin");
 
 std::mt19937_64 random_stream(const Scene& scene, Stream stream) {
   std::seed_seq seq{scene.seed, static_cast<std::uint64_t>(stream), std::uint64_t{0x6772616e}};

@@ -16,6 +16,12 @@ inline constexpr double kMostSamples = 1e7;  // per series: 72 B a sample in mem
 inline constexpr double kMostRecordBytes = 4.0 * (1ull << 30);  // trajectory, and snapshots, each
 inline constexpr double kMostPackingCollisions = 1e13;  // about a CPU-year
 
+// The neighbourhood skin the engine runs with, in diameters, which sets the
+// smallest periodic side a scene may have (scene.cpp). It is the core's
+// kDefaultSkin (neighbourhoods.hpp), out of this library's sight: world.cpp,
+// which sees both, checks at compile time that the two agree.
+inline constexpr double kSceneSkin = 0.4;
+
 // Throws InputError naming scene.file, the JSON pointer, the size and the bound.
 void refuse_endless(const Scene& scene);
 

@@ -9,7 +9,4 @@ namespace granular {
 // Returns the exit code: 0 done, 130/143 stopped by SIGINT/SIGTERM after a checkpoint.
 int run_shear(const StageArgs& args, const Scene& scene);
 
-// Where the checkpoint of a run writing `out` lives.
-inline std::string checkpoint_path(const std::string& out) { return out + ".checkpoint"; }
-
 }  // namespace granular

@@ -52,6 +52,9 @@ class OutputLock {
 // (shear) keeps the temporary its checkpoint was taken of and does it itself.
 void remove_leftovers(const std::string& out, const std::string& infix, const std::string& keep = {});
 
+// Where the checkpoint of a resumable stage writing `out` lives.
+inline std::string checkpoint_path(const std::string& out) { return out + ".checkpoint"; }
+
 // An output written under a temporary name and renamed when complete, so a
 // killed stage never leaves a file that looks finished.
 class AtomicOutput {
