@@ -3,7 +3,7 @@
 # properties to every test of the suite.
 function(granular_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE granular GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE granular_run GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE granular_analysis)
   target_compile_definitions(${name} PRIVATE

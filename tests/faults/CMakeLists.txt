@@ -5,7 +5,7 @@ set(FAULTS_TESTS bad_input faults fuzz_regressions outputs checkpoint initial_ge
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR} ${FAULTS_TESTS})
 foreach(t ${FAULTS_TESTS})
   add_executable(faults_${t} ${t}_test.cpp)
-  target_link_libraries(faults_${t} PRIVATE granular GTest::gtest_main)
+  target_link_libraries(faults_${t} PRIVATE granular_run GTest::gtest_main)
   target_include_directories(faults_${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(faults_${t} PRIVATE
     GRANULAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")

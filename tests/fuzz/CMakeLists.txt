@@ -18,7 +18,7 @@ message(STATUS "scene fuzzer (clang -fsanitize=fuzzer): ${GRANULAR_FUZZ}")
 # The HDF5 inputs under a deterministic mutator (GCC, every build): 240 cases,
 # about a minute; GRANULAR_FUZZ_CASES=N build/bin/hdf5-fuzzer for a long campaign.
 add_executable(hdf5-fuzzer hdf5_fuzz.cpp)
-target_link_libraries(hdf5-fuzzer PRIVATE granular)
+target_link_libraries(hdf5-fuzzer PRIVATE granular_run)
 target_include_directories(hdf5-fuzzer PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(hdf5-fuzzer PRIVATE GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(hdf5-fuzzer initialise shear measure-gr measure-order spectra)
@@ -27,18 +27,17 @@ set_tests_properties(fuzz_hdf5_inputs PROPERTIES LABELS fuzz TIMEOUT 900)
 
 if(GRANULAR_FUZZ)
   set(fuzzer ${CMAKE_BINARY_DIR}/bin/scene-fuzzer)
-  set(sources ${CMAKE_CURRENT_SOURCE_DIR}/scene_fuzzer.cpp ${CMAKE_SOURCE_DIR}/engine/src/scene.cpp
-              ${CMAKE_SOURCE_DIR}/engine/src/scene_limits.cpp ${CMAKE_SOURCE_DIR}/engine/src/json_duplicates.cpp
-              ${CMAKE_BINARY_DIR}/engine/schema_text.cpp)
+  set(stage ${CMAKE_SOURCE_DIR}/engine/stage)
+  set(io ${CMAKE_SOURCE_DIR}/engine/io)
+  set(sources ${CMAKE_CURRENT_SOURCE_DIR}/scene_fuzzer.cpp ${stage}/src/scene.cpp ${stage}/src/scene_limits.cpp
+              ${stage}/src/json_duplicates.cpp ${CMAKE_BINARY_DIR}/engine/stage/schema_text.cpp)
   add_custom_command(
     OUTPUT ${fuzzer}
     COMMAND ${GRANULAR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -DJSON_DIAGNOSTICS=1 -DVALIJSON_USE_EXCEPTIONS=1 -I${CMAKE_SOURCE_DIR}/engine/include
+            -DJSON_DIAGNOSTICS=1 -DVALIJSON_USE_EXCEPTIONS=1 -I${stage}/include -I${io}/include
             -isystem ${EIGEN3_INCLUDE_DIR} ${sources} -o ${fuzzer}
-    DEPENDS ${sources} ${CMAKE_SOURCE_DIR}/engine/include/granular/scene.hpp
-            ${CMAKE_SOURCE_DIR}/engine/include/granular/scene_limits.hpp
-            ${CMAKE_SOURCE_DIR}/engine/include/granular/json_duplicates.hpp
-            ${CMAKE_SOURCE_DIR}/engine/include/granular/error.hpp
+    DEPENDS ${sources} ${stage}/include/granular/scene.hpp ${stage}/include/granular/scene_limits.hpp
+            ${stage}/include/granular/json_duplicates.hpp ${io}/include/granular/error.hpp
     COMMENT "clang++ scene-fuzzer (libFuzzer, ASan, UBSan)")
   add_custom_target(scene-fuzzer ALL DEPENDS ${fuzzer})
   # A fixed time, a fixed seed; new inputs go to the build tree, crashes to

@@ -1,0 +1,5 @@
+# granular_run: what the stages do (worlds, packing, recording, checkpoints, shear); uses core, io and stage.
+file(GLOB GRANULAR_RUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(granular_run STATIC ${GRANULAR_RUN_SOURCES})
+target_include_directories(granular_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granular_run PUBLIC granular_core granular_io granular_stage)
