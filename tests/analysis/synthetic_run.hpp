@@ -1,5 +1,5 @@
 #pragma once
-// A run.h5 made by the tests in shear's layout (engine/src/recorder.cpp; the
+// A run.h5 made by the tests in shear's layout (engine/run/src/recorder.cpp; the
 // paths the measure stages read are in analysis/.../run_layout.hpp), with
 // contents whose answers are known: an fcc crystal under a random gas, a gas
 // that random-walks in z over a still crystal, and a wall stress with a line.
