@@ -1,0 +1,75 @@
+// The observers: a scene gets the set its recorder reads and no more, the
+// loop keeps last-collision times only for an observer that reads them, sums
+// start at zero, and a hook reaches each observer of a set.
+#include <gtest/gtest.h>
+
+#include <type_traits>
+
+#include "granular/scene_observers.hpp"
+#include "support.hpp"
+
+using namespace granular;
+using namespace granular::testing;
+
+namespace {
+
+// The set and images with_observers picks for scene JSON `j`.
+template <class Expected, bool kSliding>
+void expect_set(const nlohmann::json& j) {
+  const Scene scene = scene_from_json(j, "<test>");
+  with_observers(scene, [&]<class Set, bool kSlides>(std::type_identity<Set>, std::bool_constant<kSlides>) {
+    EXPECT_TRUE((std::is_same_v<Set, Expected>)) << j.dump();
+    EXPECT_EQ(kSlides, kSliding) << j.dump();
+  });
+}
+
+nlohmann::json scene_json(const std::string& kind) {
+  nlohmann::json j = {{"name", "obs"},
+                      {"grains", {{"count", 1000}, {"solid_fraction", 0.1}}},
+                      {"run", {{"end", {{"collisions", 10}}}, {"free_times", false}}}};  // the schema says true
+  if (kind == "couette")
+    j["geometry"] = {{"kind", "couette"},
+                     {"box", {1.0, 1.0, 1.0}},
+                     {"walls", {{"lattice", {10, 10}}, {"jitter", 0.0}, {"speed", 1.0}}}};
+  else if (kind == "lees-edwards")
+    j["geometry"] = {{"kind", "lees-edwards"}, {"box", {1.0, 1.0, 1.0}}, {"shear_rate", 1.0}};
+  else j["geometry"] = {{"kind", "periodic"}, {"box", {1.0, 1.0, 1.0}}};
+  return j;
+}
+
+}  // namespace
+
+TEST(Observers, EachSceneKindGetsWhatItsRecorderReads) {
+  expect_set<ObserverSet<Counts, WallMomentum, Dissipation>, false>(scene_json("couette"));
+  expect_set<ObserverSet<Counts, Virial>, false>(scene_json("periodic"));
+  expect_set<ObserverSet<Counts, Virial, VirialTensor, Dissipation>, true>(scene_json("lees-edwards"));
+  nlohmann::json j = scene_json("couette");
+  j["run"]["free_times"] = true;
+  expect_set<ObserverSet<Counts, WallMomentum, Dissipation, FreeTimes>, false>(j);
+}
+
+TEST(Observers, OnlyFreeTimesMakesTheLoopKeepLastCollisions) {
+  static_assert(!ObserverSet<>::reads_last_collision);
+  static_assert(!ObserverSet<Counts, Virial, VirialTensor, Dissipation, WallMomentum>::reads_last_collision);
+  static_assert(ObserverSet<Counts, FreeTimes>::reads_last_collision);
+  static_assert(ObserverSet<Counts, FreeTimes>::has<FreeTimes> && !ObserverSet<Counts>::has<FreeTimes>);
+}
+
+TEST(Observers, SumsStartAtZeroAndEveryObserverSeesEachHook) {
+  const VirialTensor tensor;
+  EXPECT_EQ(tensor.sum, Eigen::Matrix3d::Zero());  // Eigen leaves a matrix uninitialised by default
+  EXPECT_EQ(WallMomentum().sum[1], Vec3::Zero());
+  EXPECT_EQ(Virial().sum, 0.0);
+
+  State s;
+  s.resize(2, 0, false);
+  s.diameter = 1;
+  ObserverSet<Counts, Virial, Dissipation> set;
+  const Contact<false> c{0.0, 0, 1, Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
+  set.on_pair(c);  // a head-on elastic pair: dp = -g, nothing dissipated
+  set.on_plane(c, 1);
+  EXPECT_EQ(set.get<Counts>().grain_grain, 1u);
+  EXPECT_EQ(set.get<Counts>().grain_plane, 1u);
+  EXPECT_EQ(set.get<Virial>().sum, 2.0);  // the plane adds no virial
+  EXPECT_DOUBLE_EQ(set.get<Dissipation>().sum, -(2 * -2 + 0.5 * 4));  // the plane: half the inverse mass
+}
