@@ -219,6 +219,16 @@ TEST_F(Checkpoints, AnObserversFieldOfTheWrongSizeOrOutOfRangeIsRefused) {
                  g + "free_times/met_time");
 }
 
+TEST_F(Checkpoints, OneOfAnOlderShearIsRefusedAsSuch) {
+  // Before the observers had groups of their own a checkpoint had no layout mark (layout 1).
+  expect_refused(spoilt("layout-1",
+                        [](const fs::path& c) {
+                          h5_edit(c, [](hid_t f) { H5Adelete_by_name(f, "/checkpoint", "layout", H5P_DEFAULT); });
+                          reseal(c, "/checkpoint");
+                        }),
+                 "/checkpoint@layout: 1, a checkpoint of another version of shear");
+}
+
 TEST_F(Checkpoints, Summary) {
   granular::extremes::Row row(
       "hostile: damaged checkpoints (flipped bytes, bad indices, short series, NaN, observer fields)");

@@ -32,6 +32,13 @@ class Checker {
     if (!verify_seal(f, "/checkpoint", kept() + "; expected the checkpoint as shear wrote it"))
       refuse("/checkpoint@" + std::string(kContentDigest), "missing: the checkpoint carries no checksum",
              "a checkpoint written by this version of shear");
+    const std::int64_t layout = h5::has_attr(f, "/checkpoint", "layout") ? h5::read_attr_int(f, "/checkpoint", "layout")
+                                                                         : 1;
+    if (layout != kCheckpointLayout)
+      throw InputError(path_ + ": /checkpoint@layout: " + std::to_string(layout) +
+                       ", a checkpoint of another version of shear; kept as it is in " + path_ + "; expected layout " +
+                       std::to_string(kCheckpointLayout) +
+                       " (move it away to start again: the workflow does so itself)");
     if (h5::read_attr_string(f, "/checkpoint", "scene_json") != scene_.json.dump())
       refuse("/checkpoint@scene_json", "the checkpoint was made for another scene", "one of this scene");
     now_ = h5::read_attr_double(f, "/checkpoint", "now");

@@ -57,6 +57,10 @@ void load_observers(const h5::File& f, Set& set) {
   set.each([&]<class O>(O& o) { O::fields(o, FieldReader{f, observer_group(O::name)}); });
 }
 
+// The checkpoint's layout, /checkpoint@layout: 2 since each observer has its group (1, unmarked:
+// one collision log). A checkpoint of another layout is refused as one of another shear.
+inline constexpr std::int64_t kCheckpointLayout = 2;
+
 // A checkpoint being written is CHECKPOINT + this + the writer's pid.
 inline constexpr const char* kCheckpointWriting = ".writing-";
 

@@ -19,6 +19,7 @@ void save_checkpoint(const std::string& path, const std::string& scene_json,
   try {
     h5::File f = h5::File::create(temporary);
     h5::make_group(f, "/checkpoint");
+    h5::write_attr(f, "/checkpoint", "layout", kCheckpointLayout);
     h5::write_attr(f, "/checkpoint", "scene_json", scene_json);
     h5::write_attr(f, "/checkpoint", "now", engine.now());
     h5::write_attr(f, "/checkpoint", "epoch", engine.epoch());
