@@ -1,9 +1,9 @@
-# granular_stage: scenes, the stage contract, progress; uses granular_io, nlohmann-json, valijson, CLI11, OpenSSL.
+# granular_stage: scenes, the stage contract, progress; uses granular_io, nlohmann-json, valijson, CLI11.
 file(GLOB GRANULAR_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(granular_stage STATIC ${GRANULAR_STAGE_SOURCES})
 target_include_directories(granular_stage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granular_stage PUBLIC granular_io Eigen3::Eigen nlohmann_json::nlohmann_json
-                      PRIVATE valijson CLI11::CLI11 OpenSSL::Crypto)
+                      PRIVATE valijson CLI11::CLI11)
 target_compile_definitions(granular_stage PUBLIC JSON_DIAGNOSTICS=1)
 # The scene schema is embedded at build time.
 file(READ ${GRANULAR_SCHEMA} GRANULAR_SCHEMA_TEXT)

@@ -2,6 +2,7 @@
 // (synthetic_run.hpp): the stage contract (exit codes, provenance, refusing the
 // wrong input, no file left on failure) and answers known from the construction.
 #include "granular/analysis/run_layout.hpp"
+#include "granular/content_seal.hpp"
 #include "granular/error.hpp"
 #include "granular/h5.hpp"
 #include "synthetic_run.hpp"

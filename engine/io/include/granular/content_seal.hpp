@@ -21,6 +21,9 @@ inline constexpr const char* kContentDigest = "content_sha256";
 // than its storage, or one that cannot be read.
 std::string content_digest(const h5::File& f, const std::string& object);
 
+// Hex SHA-256 of a file's bytes (the provenance's input_sha256). Throws InputError if unreadable.
+std::string sha256_of_file(const std::string& path);
+
 // Writes the digest of `f` (open for writing, complete) as `object`@content_sha256.
 void seal(const h5::File& f, const std::string& object);
 

@@ -84,6 +84,4 @@ void write_output(const StageArgs& args, const Scene& scene, const std::string& 
 // version, input_sha256 (empty without an input).
 void write_provenance(const h5::File& f, const Scene& scene, const std::string& stage, const std::string& input_path);
 
-std::string sha256_of_file(const std::string& path);
-
 }  // namespace granular
