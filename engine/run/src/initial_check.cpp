@@ -14,13 +14,6 @@ namespace {
 // probability e^-800 under initialise's Maxwell-Boltzmann draw.
 constexpr double kThermalSpeeds = 40;
 
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
 }  // namespace
 
 void check_initial_world(const Scene& scene, const World& world, const std::string& file) {
@@ -34,8 +27,8 @@ void check_initial_world(const Scene& scene, const World& world, const std::stri
       const bool walled = d == 2 && g.planes;
       const double lo = walled ? g.z_min : 0.0, hi = walled ? g.z_max : g.box[d];
       if (r[d] < lo - tol || r[d] > hi + tol)
-        throw InputError(positions + std::to_string(i) + " at " + "xyz"[d] + " = " + num(r[d]) + " is outside " +
-                         (walled ? "the backstops [" : "the cell [") + num(lo) + ", " + num(hi) +
+        throw InputError(positions + std::to_string(i) + " at " + "xyz"[d] + " = " + shown(r[d]) + " is outside " +
+                         (walled ? "the backstops [" : "the cell [") + shown(lo) + ", " + shown(hi) +
                          "]; expected every grain centre inside the cell");
     }
   }
@@ -43,9 +36,9 @@ void check_initial_world(const Scene& scene, const World& world, const std::stri
     const Vec3 r = s.r.col(i);
     const double plane = i - s.grains < s.walls() / 2 ? 0.0 : g.box.z();
     if (r.z() != plane || r.x() < 0 || r.x() > g.box.x() || r.y() < 0 || r.y() > g.box.y())
-      throw InputError(file + ": /particles/walls/position/value: hemisphere " + std::to_string(i - s.grains) +
-                       " at (" + num(r.x()) + ", " + num(r.y()) + ", " + num(r.z()) + ") is not in its wall plane z = " +
-                       num(plane) + " inside the cell; expected the walls initialise placed");
+      throw InputError(file + ": /particles/walls/position/value: hemisphere " + std::to_string(i - s.grains) + " at (" +
+                       shown(r.x()) + ", " + shown(r.y()) + ", " + shown(r.z()) + ") is not in its wall plane z = " +
+                       shown(plane) + " inside the cell; expected the walls initialise placed");
   }
   // Pairs closer than sigma, found through cells one diameter wide.
   CellGrid cells = make_cells(g, sigma, sigma, s.size());
@@ -58,7 +51,7 @@ void check_initial_world(const Scene& scene, const World& world, const std::stri
         throw InputError(
             positions + std::to_string(i) + " overlaps " +
             (j < s.grains ? "grain " + std::to_string(j) : "wall hemisphere " + std::to_string(j - s.grains)) + " by " +
-            num((sigma - d) / sigma) + " of a diameter; expected grains apart by at least their diameter");
+            shown((sigma - d) / sigma) + " of a diameter; expected grains apart by at least their diameter");
     });
   }
   const double thermal = std::sqrt(scene.temperature);
@@ -68,8 +61,8 @@ void check_initial_world(const Scene& scene, const World& world, const std::stri
     u.x() -= shear_profile(scene, s.r(2, i));
     if (u.cwiseAbs().maxCoeff() > kThermalSpeeds * thermal + 1e-9 * speed_scale)
       throw InputError(file + ": /particles/grains/velocity/value: grain " + std::to_string(i) + " moves " +
-                       num(u.norm()) + " from the initial profile, over " + num(kThermalSpeeds) +
-                       " thermal speeds sqrt(/initialise/temperature) = " + num(thermal) +
+                       shown(u.norm()) + " from the initial profile, over " + shown(kThermalSpeeds) +
+                       " thermal speeds sqrt(/initialise/temperature) = " + shown(thermal) +
                        "; expected velocities as initialise draws them");
   }
 }

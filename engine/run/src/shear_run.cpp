@@ -25,12 +25,6 @@ namespace {
 std::atomic<int> g_signal{0};
 extern "C" void on_signal(int sig) { g_signal = sig; }
 
-std::string shown(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Inelastic collapse: infinitely many collisions in a finite time. Over

@@ -143,13 +143,6 @@ void refuse_unknown_keys(const json& schema, const json& node, const json& value
   }
 }
 
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
 }  // namespace
 
 const nlohmann::json& scene_schema() {
@@ -228,21 +221,21 @@ Scene scene_from_json(const nlohmann::json& input, const std::string& origin) {
     const double least = s.lees_edwards() && d == 0 ? kSlidingSideDiameters : kPeriodicSideDiameters;
     if (periodic && s.box[d] < least * sigma)
       refuse(origin, "/geometry/box/" + std::to_string(d),
-             "periodic side " + num(s.box[d]) + " is under " + num(least) + " grain diameters (" + num(least * sigma) +
-                 "); expected at least that: use more grains or a lower solid fraction");
+             "periodic side " + shown(s.box[d]) + " is under " + shown(least) + " grain diameters (" +
+                 shown(least * sigma) + "); expected at least that: use more grains or a lower solid fraction");
   }
   double free_volume = volume;
   if (s.couette()) {
     if (s.box.z() < 2 * sigma)
       refuse(origin, "/geometry/box/2",
-             "Lz = " + num(s.box.z()) + " is under two grain diameters (" + num(2 * sigma) +
+             "Lz = " + shown(s.box.z()) + " is under two grain diameters (" + shown(2 * sigma) +
                  "); expected at least 2 sigma");
     for (int d = 0; d < 2; ++d) {
       int n = d == 0 ? s.walls->nx : s.walls->ny;
       double spacing = s.box[d] / n;
       if (spacing < 0.5 * sigma || spacing > 2 * sigma)
         refuse(origin, "/geometry/walls/lattice/" + std::to_string(d),
-               "wall spacing " + num(spacing) + " must be between half and twice the grain diameter " + num(sigma) +
+               "wall spacing " + shown(spacing) + " must be between half and twice the grain diameter " + shown(sigma) +
                    "; expected a lattice that fits the box");
     }
     // Hemispheres of both walls take their volume out of the gap.

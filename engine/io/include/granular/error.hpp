@@ -1,5 +1,6 @@
 #pragma once
 // Errors a stage reports: bad input (exit 2) versus an internal failure (exit 1).
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,14 @@ inline std::string one_line(std::string text) {
   for (char& c : text)
     if (c == '\n' || c == '\r') c = ' ';
   return text;
+}
+
+// A number as a message quotes it: `digits` significant digits, as a stream prints them.
+inline std::string shown(double x, int digits = 6) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << x;
+  return s.str();
 }
 
 // An output that cannot be written: the folder is missing or read-only, the
