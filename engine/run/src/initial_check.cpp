@@ -1,7 +1,6 @@
 #include "granular/initial_check.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "granular/engine.hpp"
 #include "granular/error.hpp"

@@ -6,7 +6,6 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "granular/checkpoint.hpp"
 #include "granular/checkpoint_check.hpp"
