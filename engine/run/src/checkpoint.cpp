@@ -40,17 +40,6 @@ void load_state(const h5::File& f, State& s) {
   unflat(f, g + "last_collision", s.last_collision);
 }
 
-void save_stats(const h5::File& f, const EngineStats& stats) {
-  h5::write(f, "/checkpoint/engine/stats",
-            std::vector<std::uint64_t>{stats.events, stats.neighbourhood_updates, stats.stale, stats.collisions});
-}
-
-void load_stats(const h5::File& f, EngineStats& stats) {
-  const auto c = h5::read<std::uint64_t>(f, "/checkpoint/engine/stats");
-  if (c.size() != 4) throw InputError(f.path() + ": /checkpoint/engine/stats: expected 4 counts");
-  stats = EngineStats{c[0], c[1], c[2], c[3]};
-}
-
 void FieldWriter::operator()(const char* name, std::uint64_t v) const {
   h5::write(f, group + name, std::vector<std::uint64_t>{v});
 }

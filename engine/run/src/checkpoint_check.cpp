@@ -47,7 +47,6 @@ class Checker {
     if (!(std::isfinite(cpu) && cpu >= 0)) refuse("/checkpoint@cpu_seconds", "not a duration", "finite seconds >= 0");
     state(f);
     events(f);
-    take<std::uint64_t>(f, "/checkpoint/engine/stats", 4);
     observers(f);
     recorder(f);
   }
@@ -152,8 +151,11 @@ class Checker {
     }
   }
 
-  // Each of the scene's observers: its fields of the sizes the scene gives them, finite.
+  // The engine's counts, and each of the scene's observers: its fields of the sizes the scene gives
+  // them, finite.
   void observers(const h5::File& f) const {
+    EngineStats stats;
+    EngineStats::fields(stats, [&](const char* name, auto& field) { check(f, kEngineGroup + std::string(name), field); });
     with_observers(scene_, [&]<class Set>(std::type_identity<Set>, auto) {
       make_observers<Set>(scene_, state_).each([&]<class O>(O& o) {
         O::fields(o, [&](const char* name, auto& field) { check(f, observer_group(O::name) + name, field); });

@@ -33,6 +33,14 @@ namespace granular {
 
 struct EngineStats {
   std::uint64_t events = 0, neighbourhood_updates = 0, stale = 0, collisions = 0;
+  // What a checkpoint keeps, as an observer's fields (observers.hpp).
+  template <class Self, class F>
+  static void fields(Self& self, F&& f) {
+    f("events", self.events);
+    f("neighbourhood_updates", self.neighbourhood_updates);
+    f("stale", self.stale);
+    f("collisions", self.collisions);
+  }
 };
 
 enum class StopReason { Time, Collisions, Budget };

@@ -15,13 +15,13 @@ namespace granular {
 // Everything but the engine's template-specific part.
 void save_state(const h5::File& f, const State& s);
 void load_state(const h5::File& f, State& s);
-void save_stats(const h5::File& f, const EngineStats& stats);
-void load_stats(const h5::File& f, EngineStats& stats);
 void save_neighbourhoods(const h5::File& f, const Neighbourhoods& near);
 void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::VectorXd& reach);
 void save_events(const h5::File& f, const std::vector<Event>& events);
 std::vector<Event> load_events(const h5::File& f);
 
+// Where the engine's counts go (EngineStats::fields): /checkpoint/engine/FIELD.
+inline constexpr const char* kEngineGroup = "/checkpoint/engine/";
 // Where an observer's fields go: /checkpoint/observers/NAME/FIELD.
 inline std::string observer_group(const char* name) { return std::string("/checkpoint/observers/") + name + "/"; }
 
@@ -57,9 +57,10 @@ void load_observers(const h5::File& f, Set& set) {
   set.each([&]<class O>(O& o) { O::fields(o, FieldReader{f, observer_group(O::name)}); });
 }
 
-// The checkpoint's layout, /checkpoint@layout: 2 since each observer has its group (1, unmarked:
-// one collision log). A checkpoint of another layout is refused as one of another shear.
-inline constexpr std::int64_t kCheckpointLayout = 2;
+// The checkpoint's layout, /checkpoint@layout: 3, the engine's counts and each observer's fields
+// a dataset each (2: the counts in one; 1, unmarked: one collision log). A checkpoint of another
+// layout is refused as one of another shear.
+inline constexpr std::int64_t kCheckpointLayout = 3;
 
 // A checkpoint being written is CHECKPOINT + this + the writer's pid.
 inline constexpr const char* kCheckpointWriting = ".writing-";

@@ -27,7 +27,7 @@ void save_checkpoint(const std::string& path, const std::string& scene_json,
     save_state(f, engine.state());
     save_neighbourhoods(f, engine.neighbourhoods());
     save_events(f, engine.queue().events());
-    save_stats(f, engine.stats);
+    EngineStats::fields(engine.stats, FieldWriter{f, kEngineGroup});
     save_observers(f, engine.observers);
     recorder.save(f, "/checkpoint/recorder");
     seal(f, "/checkpoint");  // last: resume checks it before using anything
@@ -59,7 +59,7 @@ double load_checkpoint(const std::string& path, const std::string& scene_json,
     throw InputError(path + ": /checkpoint@epoch: " + std::to_string(epoch) +
                      " does not hold /checkpoint@now; expected the Lees-Edwards epoch of the checkpoint's time");
   }
-  load_stats(f, engine.stats);
+  EngineStats::fields(engine.stats, FieldReader{f, kEngineGroup});
   load_observers(f, engine.observers);
   recorder.load(f, "/checkpoint/recorder");
   return h5::read_attr_double(f, "/checkpoint", "cpu_seconds");

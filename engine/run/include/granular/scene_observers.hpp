@@ -34,19 +34,12 @@ O make_observer(const Scene& scene, const State& s) {
   else return O{};
 }
 
-template <class Set>
-struct MakeObservers;
-template <class... Os>
-struct MakeObservers<ObserverSet<Os...>> {
-  static ObserverSet<Os...> make(const Scene& scene, const State& s) {
-    return ObserverSet<Os...>(make_observer<Os>(scene, s)...);
-  }
-};
-
 // The scene's observers, their settings from the scene and the walls of `s`.
 template <class Set>
 Set make_observers(const Scene& scene, const State& s) {
-  return MakeObservers<Set>::make(scene, s);
+  return [&]<class... Os>(std::type_identity<ObserverSet<Os...>>) {
+    return Set(make_observer<Os>(scene, s)...);
+  }(std::type_identity<Set>{});
 }
 
 }  // namespace granular
