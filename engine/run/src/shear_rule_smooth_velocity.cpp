@@ -1,0 +1,6 @@
+// The six engines of Smooth<VelocityRestitution> (shear_loop.hpp).
+#include "shear_loop.hpp"
+
+namespace granular::shear_detail {
+template int run_rule(const StageArgs&, const Scene&, Smooth<VelocityRestitution>);
+}  // namespace granular::shear_detail

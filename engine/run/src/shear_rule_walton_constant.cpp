@@ -1,0 +1,6 @@
+// The six engines of Walton<ConstantRestitution> (shear_loop.hpp).
+#include "shear_loop.hpp"
+
+namespace granular::shear_detail {
+template int run_rule(const StageArgs&, const Scene&, Walton<ConstantRestitution>);
+}  // namespace granular::shear_detail
