@@ -4,7 +4,7 @@ SNAKEMAKE := /usr/bin/snakemake
 BUILD := build
 JOBS := 2
 
-.PHONY: deps build test test-cpp test-workflow lint stability paper ci fidelity-doc clean
+.PHONY: deps build test test-long test-cpp test-workflow lint stability paper ci fidelity-doc clean
 
 deps:
 	bash .ci/deps
@@ -15,9 +15,13 @@ build: deps
 
 # Every test: the linters, GoogleTest through ctest (unit, physics, analysis,
 # extremes, faults, fuzz), then the workflow's pytest (the ci profile end to end).
+# The cases labelled long (a 1e8-collision run) are make test-long's.
 test: build lint
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -LE long
 	$(PYTHON) -m pytest -q tests/workflow
+
+test-long: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L long
 
 # flake8 over the Python (.flake8), clang-format over the C++ (.clang-format;
 # `clang-format -i FILE` formats one).
@@ -27,7 +31,7 @@ lint:
 	@clang-format --dry-run --Werror $(CXX_SOURCES) && echo "clang-format: $(words $(CXX_SOURCES)) files formatted"
 
 test-cpp: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -LE long
 
 test-workflow: build
 	$(PYTHON) -m pytest -q tests/workflow
@@ -35,7 +39,7 @@ test-workflow: build
 # docs/STABILITY.md: the extremes matrix and the hostile cases (faults, fuzz),
 # run now; the tests themselves write only build/STABILITY.md.
 stability: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L 'extremes|faults|fuzz'
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L 'extremes|faults|fuzz|long'
 	$(BUILD)/bin/stability-table $(BUILD)/stability-rows docs/STABILITY.md
 
 # The whole paper at full size; ends with the path of the report.

@@ -1,5 +1,5 @@
 # GoogleTest suites through ctest. Labels: unit, physics, analysis, extremes,
-# faults, fuzz. GRANULAR_TEST_PROPERTIES, when set by the caller, adds ctest
+# faults, fuzz, and long: the cases `make test` leaves to `make test-long`. GRANULAR_TEST_PROPERTIES, when set by the caller, adds ctest
 # properties to every test of the suite.
 function(granular_test name label)
   add_executable(${name} ${ARGN})

@@ -5,8 +5,14 @@
 set(GRANULAR_TEST_PROPERTIES FIXTURES_REQUIRED stability_table)
 set(EXTREMES_TESTS density friction geometry long_run restitution velocity_restitution)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR} ${EXTREMES_TESTS})
+# The 1e8-collision run costs more CPU than the rest of the matrix: label
+# long, run by make test-long and make stability, not by make test.
 foreach(t ${EXTREMES_TESTS})
-  granular_test(extremes_${t}_test extremes ${t}_test.cpp)
+  set(label extremes)
+  if(t STREQUAL long_run)
+    set(label long)
+  endif()
+  granular_test(extremes_${t}_test ${label} ${t}_test.cpp)
   add_dependencies(extremes_${t}_test initialise shear)
 endforeach()
 unset(GRANULAR_TEST_PROPERTIES)
