@@ -13,14 +13,18 @@ bin: build/bin
 # Root of every generated file: <results>/<profile>/<run>/*.h5, figures/, report.html
 results: results
 
-# A profile is a folder of scene files, one per run (<run>.json).
+# A profile is a folder of scene files, one per run (<run>.json), and a
+# description the report prints under its title.
 profiles:
   paper:
     scenes: config/scenes
     description: "Paper size: 4296 grains, 250 t* (run A: 5e7 collisions)."
   ci:
     scenes: config/scenes/ci
-    description: "Reduced: 1074 grains, Lx = Ly = 0.5, 10 t* (run A: 2e6 collisions)."
+    description: >-
+      Reduced: 1074 grains, Lx = Ly = 0.5, 10 t* (run A: 2e6 collisions); the paper windows
+      are clipped or mapped onto these short runs, so the comparison with the paper is a
+      smoke test, not a result.
 
 # The runs of the paper and the measurements each one needs for the figures.
 runs:

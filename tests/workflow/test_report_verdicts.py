@@ -1,4 +1,4 @@
-"""The report's verdicts: one claim's rule (verdict) and the agreement over seeds (across_seeds)."""
+"""The report's verdicts (claims.py): one claim's rule (verdict) and the agreement over seeds (across_seeds)."""
 
 import math
 import os
@@ -7,7 +7,7 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts"))
-import report  # noqa: E402
+import claims  # noqa: E402
 
 NAN = float("nan")
 
@@ -27,7 +27,7 @@ NAN = float("nan")
     ({"kind": "value", "paper": 10.0}, NAN, NAN, "n/a"),
 ])
 def test_verdict(claim, value, error, word):
-    assert report.verdict(claim, value, error)[0] == word
+    assert claims.verdict(claim, value, error)[0] == word
 
 
 def _row(value, word):
@@ -38,13 +38,13 @@ def _row(value, word):
     ([("agrees", 1.0)], "agrees", 1),
     ([("agrees", 1.0), ("agrees", 1.1), ("agrees", 0.9)], "agrees", 3),
     ([("differs", 5.0), ("differs", 6.0)], "differs", 2),
-    ([("agrees", 1.0), ("differs", 3.0), ("agrees", 1.1)], report.SEED_DEPENDENT, 3),
+    ([("agrees", 1.0), ("differs", 3.0), ("agrees", 1.1)], claims.SEED_DEPENDENT, 3),
     ([("agrees", 1.0), ("n/a", NAN), ("n/a", NAN)], "agrees", 1),  # a seed that was not run does not vote
-    ([("agrees", 1.0), ("inconclusive", 1.4)], report.SEED_DEPENDENT, 2),
+    ([("agrees", 1.0), ("inconclusive", 1.4)], claims.SEED_DEPENDENT, 2),
 ])
 def test_a_verdict_stands_only_where_every_seed_gives_it(seeds, word, count):
     per_seed = [[_row(v, w)] for w, v in seeds]
-    row = report.across_seeds(per_seed)[0]
+    row = claims.across_seeds(per_seed)[0]
     assert row["verdict"] == word
     assert row["seeds"] == count
     if count > 1:

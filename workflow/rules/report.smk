@@ -1,4 +1,7 @@
 # The report: every figure embedded, the paper's numbers beside ours, run costs, provenance.
+# report.py gathers the data, claims.py judges the claims, page.py renders the page.
+
+import shlex
 
 
 rule report:
@@ -8,6 +11,8 @@ rule report:
         benchmarks=lambda wc: benchmark_files(wc.profile),
         scenes=lambda wc: [scene_file(wc.profile, r) for r in RUNS],
         script=f"{SCRIPTS}/report.py",
+        claims_script=f"{SCRIPTS}/claims.py",
+        page=f"{SCRIPTS}/page.py",
         reader=f"{SCRIPTS}/h5run.py",
         claims=f"{ROOT}/workflow/claims.yaml",
         tradeoff=lambda wc: tradeoff_in_report(wc.profile),
@@ -21,6 +26,7 @@ rule report:
     params:
         runs=" ".join(RUNS),
         root=f"{RES}/{{profile}}",
+        description=lambda wc: shlex.quote(PROFILES[wc.profile].get("description", "")),
         scenes=lambda wc: scene_dir(wc.profile),
         tradeoff=lambda wc: (f"--tradeoff {RES}/{wc.profile}/tradeoff.h5 {CI_SCENES_FLAG}"
                              if tradeoff_in_report(wc.profile) else ""),
@@ -28,5 +34,6 @@ rule report:
         seeds=lambda wc: ("--seeds " + " ".join(map(str, all_extra_seeds(wc.profile)))
                           if all_extra_seeds(wc.profile) else ""),
     shell:
-        "MPLBACKEND=Agg {PY} {input.script} --profile {wildcards.profile} --root {params.root} "
+        "MPLBACKEND=Agg {PY} {input.script} --profile {wildcards.profile} --description {params.description} "
+        "--root {params.root} "
         "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} {params.tradeoff} {params.fidelity} {params.seeds} --out {output} > {log} 2>&1"

@@ -3,6 +3,9 @@
 
     fidelity_figures.py fidelity.json --figures DIR --table fidelity.md
 
+Each figure is a function of the study's data (fidelity.json) and its Axes (an array of them);
+FIGURES names them and their figure size. The table is fidelity_report.markdown.
+
 fidelity_theory: smooth spheres in Lees-Edwards shear against kinetic theory
 (Lun et al. 1984; Garzo & Dufty 1999, Carnahan-Starling contact value) and a
 peer code. fidelity_scan: the paper's runs B, C, E between walls and in
@@ -10,40 +13,21 @@ Lees-Edwards over the solid fraction, the paper's values drawn across.
 """
 
 import argparse
-import json
 import os
-import types
 
 import numpy as np
 
 import fidelity_report
+import h5run
 import kinetic_theory as kt
 import style
 
 MARK = {"couette": "o", "lees-edwards": "s"}
 
 
-def _v(p, key):
-    x = p.get(key)
-    if isinstance(x, dict):
-        return x["mean"], x.get("error") or 0.0
-    return (x, 0.0) if x is not None else (np.nan, 0.0)
-
-
-def _run_of(p):
-    """B, C or E for the paper runs' points; None for the smooth theory points."""
-    parts = p["name"].split("-")
-    return parts[1] if parts[0] in ("le", "couette", "reading") else None
-
-
-def _save(fig, figdir, name):
-    a = types.SimpleNamespace(png=os.path.join(figdir, name + ".png"), pdf=os.path.join(figdir, name + ".pdf"))
-    style.save(fig, a)
-
-
-def theory_figure(data, figdir):
+def theory(axes, data):
+    """Smooth spheres in Lees-Edwards shear against kinetic theory and a peer: 2 x 2 axes."""
     pts = [p for p in data["points"] if p["name"].startswith("theory-")]
-    fig, axes = style.figure(nrows=2, ncols=2, figsize=(9.5, 7.0))
     panels = [("p", "p_star", r"$p\,/\,\rho_p\sigma^2\gamma^2$", True),
               ("ratio", "stress_ratio", r"$-P_{zx}/p$", False),
               ("T_star", "T_star", r"$T\,/\,(\sigma\gamma)^2$", True),
@@ -62,7 +46,7 @@ def theory_figure(data, figdir):
                 y = [-p["P_zx"]["mean"] / p["p"]["mean"] for p in mine]
                 err = [0.0] * len(y)
             else:
-                y, err = zip(*[_v(p, key) for p in mine]) if mine else ([], [])
+                y, err = zip(*[fidelity_report.value(p, key) for p in mine]) if mine else ([], [])
             ax.errorbar(x, y, yerr=err, fmt="o", color=color, ms=4, label=f"ours (Lees-Edwards), e = {e}")
             if peer:
                 qk = {"p": "p_star", "ratio": "stress_ratio", "T_star": "T_star", "gamma_tau": "gamma_tau"}[key]
@@ -75,9 +59,8 @@ def theory_figure(data, figdir):
     for ax in axes[1]:
         ax.set_xlabel(r"solid fraction $\phi$")
     axes[0, 0].legend(fontsize=7, ncol=1, loc="upper left")
-    fig.suptitle("Homogeneous simple shear of smooth inelastic spheres: ours, kinetic theory, a peer", fontsize=11)
-    fig.tight_layout()
-    _save(fig, figdir, "fidelity_theory")
+    axes[0, 0].figure.suptitle("Homogeneous simple shear of smooth inelastic spheres: ours, kinetic theory, a peer",
+                               fontsize=11)
 
 
 def _paper_label(ax, y, text, color):
@@ -85,21 +68,21 @@ def _paper_label(ax, y, text, color):
     ax.text(0.02, y, text, color=color, fontsize=8, transform=ax.get_yaxis_transform())
 
 
-def scan_figure(data, figdir):
+def scan(axes, data):
+    """The paper's runs over the solid fraction, between walls and in Lees-Edwards: 2 x 2 axes."""
     pts = [p for p in data["points"] if p["name"].split("-")[0] in ("le", "couette")]
     paper = data["paper"]
-    fig, axes = style.figure(nrows=2, ncols=2, figsize=(9.5, 7.0))
     ax_p, ax_t, ax_T, ax_c = axes.flat
     for run in ("B", "C", "E"):
         color = style.COLORS[run]
         for kind in ("couette", "lees-edwards"):
-            both = sorted((p for p in pts if _run_of(p) == run and p["kind"] == kind),
+            both = sorted((p for p in pts if fidelity_report.run_of(p) == run and p["kind"] == kind),
                           key=lambda p: p["solid_fraction"])
             # A run its collision budget ended early shows its start-up only: drawn apart, not joined.
             cut = [p for p in both if p.get("note")]
             sel = [p for p in both if not p.get("note")]
             for p in cut:
-                stress = _v(p, "P_star" if kind == "couette" else "P_zz")[0]
+                stress = fidelity_report.value(p, "P_star" if kind == "couette" else "P_zz")[0]
                 ax_p.plot(p["solid_fraction"], stress, "x", color=color, ms=7)
                 ax_t.plot(p["solid_fraction"], p["gamma_tau"], "x", color=color, ms=7)
             if not sel:
@@ -108,11 +91,12 @@ def scan_figure(data, figdir):
             label = (f"{run}, between walls" if kind == "couette"
                      else f"{'C and E' if run == 'E' else run}'s grains, Lees-Edwards")
             fill = color if kind == "couette" else "none"
-            stress = [_v(p, "P_star" if kind == "couette" else "P_zz") for p in sel]
+            stress = [fidelity_report.value(p, "P_star" if kind == "couette" else "P_zz") for p in sel]
             ax_p.errorbar(x, [s[0] for s in stress], yerr=[s[1] for s in stress], fmt=MARK[kind] + "-",
                           color=color, mfc=fill, ms=5, lw=0.8, label=label)
             ax_t.plot(x, [p["gamma_tau"] for p in sel], MARK[kind] + "-", color=color, mfc=fill, ms=5, lw=0.8)
-            ax_T.plot(x, [_v(p, "T_star")[0] for p in sel], MARK[kind] + "-", color=color, mfc=fill, ms=5, lw=0.8)
+            ax_T.plot(x, [fidelity_report.value(p, "T_star")[0] for p in sel], MARK[kind] + "-", color=color,
+                      mfc=fill, ms=5, lw=0.8)
             if kind == "couette":
                 ax_c.plot(x, [p.get("crystalline_fraction", np.nan) for p in sel], "o-", color=color, ms=5, lw=0.8,
                           label=run)
@@ -142,22 +126,21 @@ def scan_figure(data, figdir):
     ax_p.legend(fontsize=7, loc="upper left")
     ax_c.set_ylim(-0.05, 1.05)
     ax_c.set_xlim(ax_p.get_xlim())
-    fig.suptitle("The paper's runs over the solid fraction (filled: between walls; open: Lees-Edwards)", fontsize=11)
-    fig.tight_layout()
-    _save(fig, figdir, "fidelity_scan")
+    ax_p.figure.suptitle("The paper's runs over the solid fraction (filled: between walls; open: Lees-Edwards)",
+                         fontsize=11)
 
 
-def collisions_figure(data, figdir):
+def collisions(axes, data):
     """Run B's grains (any run's where B was not run): impulses and free times, every collision against the
-    repeats (the pair met among a grain's last four collisions)."""
+    repeats (the pair met among a grain's last four collisions): 1 x 2 axes."""
     pts = [p for p in data["points"] if p.get("histograms") and p["name"].split("-")[0] in ("le", "couette")]
-    if any(_run_of(p) == "B" for p in pts):  # the paper gives B's free times: B's alone where there
-        pts = [p for p in pts if _run_of(p) == "B"]
+    if any(fidelity_report.run_of(p) == "B" for p in pts):  # the paper gives B's free times: B's alone where there
+        pts = [p for p in pts if fidelity_report.run_of(p) == "B"]
     # The loosest and the stated solid fraction, where both are there: two states, two geometries.
     phis = sorted({p["solid_fraction"] for p in pts})
     keep = {phis[0], 0.565} if 0.565 in phis else set(phis[:1] + phis[-1:])
     pts = [p for p in pts if p["solid_fraction"] in keep and not p.get("note")]
-    fig, (ax_i, ax_f) = style.figure(ncols=2, figsize=(10.5, 4.4))
+    ax_i, ax_f = axes
     colors = {}
     for k, p in enumerate(sorted(pts, key=lambda p: (p["kind"], p["solid_fraction"]))):
         h = p["histograms"]
@@ -177,7 +160,7 @@ def collisions_figure(data, figdir):
         for counts, ls, what in ((free, "-", "every collision"), (free - frep, "--", "without repeats")):
             if counts.sum() <= 0:
                 continue
-            surv = 1 - np.concatenate([[0], np.cumsum(counts)]) / counts.sum()
+            surv = h5run.survival(counts)
             t = e * (gamma if gamma else 1.0)
             ok = surv > 0
             ax_f.semilogx(t[ok], surv[ok], ls, color=color,
@@ -192,99 +175,17 @@ def collisions_figure(data, figdir):
     ax_f.set_ylabel("P(free time > t); dashed: without repeats")
     ax_i.legend(fontsize=7, loc="lower left")
     ax_f.legend(fontsize=6, loc="lower left")
-    runs = sorted({_run_of(p) for p in pts})
-    fig.suptitle(f"Run {', '.join(runs)}'s collisions: how hard, how often, how many are repeats", fontsize=11)
-    fig.tight_layout()
-    _save(fig, figdir, "fidelity_collisions")
+    runs = sorted({fidelity_report.run_of(p) for p in pts})
+    ax_i.figure.suptitle(f"Run {', '.join(runs)}'s collisions: how hard, how often, how many are repeats",
+                         fontsize=11)
 
 
-def _fmt(x, digits=3):
-    if x is None or (isinstance(x, float) and not np.isfinite(x)):
-        return "-"
-    return f"{x:.{digits}g}"
-
-
-def _pm(p, key):
-    m, e = _v(p, key)
-    return f"{_fmt(m)} +- {_fmt(e, 2)}"
-
-
-def table(data):
-    lines = ["# Fidelity study: the numbers", "",
-             "Generated by `workflow/scripts/fidelity_figures.py` from `fidelity.json`.", "",
-             "## Smooth spheres in Lees-Edwards shear against kinetic theory", "",
-             "| e | phi | p* ours | LSJC | GD | -P_zx/p ours | LSJC | T* ours | LSJC | GD | gamma tau ours | LSJC |"
-             " work/dissipation | collisions/CPU-s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for p in sorted((p for p in data["points"] if p["name"].startswith("theory-")),
-                    key=lambda p: (-p["collision"]["restitution"], p["solid_fraction"])):
-        t = p["theory"]
-        lines.append(
-            f"| {p['collision']['restitution']} | {p['solid_fraction']} | {_pm(p, 'p')} | {_fmt(t['lsjc']['p_star'])} |"
-            f" {_fmt(t['garzo-dufty']['p_star'])} | {_fmt(-p['P_zx']['mean'] / p['p']['mean'])} |"
-            f" {_fmt(t['lsjc']['stress_ratio'])} | {_pm(p, 'T_star')} | {_fmt(t['lsjc']['T_star'])} |"
-            f" {_fmt(t['garzo-dufty']['T_star'])} | {_fmt(p['gamma_tau'])} | {_fmt(t['lsjc']['gamma_tau'])} |"
-            f" {_fmt(p['work_over_dissipation'], 4)} | {_fmt(p['collisions_per_cpu_second'], 2)} |")
-    lines += ["", "## The paper's runs over the solid fraction", "",
-              "| run | kind | phi | P* (walls) or P_zz* | gamma tau | without repeats | repeats | free times < 1 ms |"
-              " T* | crystalline | bulk shear rate / (2U/Lz) | work/dissipation | CPU s | note |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for p in sorted((p for p in data["points"] if p["name"].split("-")[0] in ("le", "couette", "reading")),
-                    key=lambda p: (p["name"].split("-")[0], _run_of(p), p["solid_fraction"])):
-        stress = _pm(p, "P_star" if p["kind"] == "couette" else "P_zz")
-        family = p["name"].split("-")[0]
-        kind = family + (" " + p["name"].split("-", 2)[2] if family == "reading" else "")
-        lines.append(
-            f"| {_run_of(p)} | {kind} | {p['solid_fraction']:.4g} | {stress} | {_fmt(p['gamma_tau'])} |"
-            f" {_fmt(p.get('gamma_tau_without_repeats'))} | {_fmt(p.get('repeat_share'))} |"
-            f" {_fmt(p['free_below_1ms'])} | {_pm(p, 'T_star')} | {_fmt(p.get('crystalline_fraction'))} |"
-            f" {_fmt(p.get('bulk_shear_rate'))} | {_fmt(p.get('work_over_dissipation'), 4)} |"
-            f" {_fmt(p['cpu_seconds'])} | {p.get('note', '')} |")
-    lines += normalisation_rows(data)
-    lines += reading_rows(data)
-    return "\n".join(lines) + "\n"
-
-
-def reading_rows(data):
-    """Every reading of the paper's cell against the paper's numbers for runs B and E (fidelity_report.readings)."""
-    paper = data["paper"]
-    out = ["", "## The readings against the paper's numbers (P* within 20 %, mean free time within x1.5)", "",
-           f"| reading | B: phi | B: P* (paper {_fmt(paper['B']['P_star'])}) | B: free time, s (paper"
-           f" {_fmt(paper['B']['mean_free_time'])}) | E: phi | E: P* (paper {_fmt(paper['E']['P_star'])}) | fits |",
-           "|---|---|---|---|---|---|---|"]
-    for tag, r in sorted(fidelity_report.readings(data).items(), key=lambda kv: -kv[1]["fits"]):
-        b, e = r.get("B", {}), r.get("E", {})
-
-        def cell(d, q):
-            if q not in d:
-                return "-"
-            v, ok, _ = d[q]
-            return f"{_fmt(v)}{' (fits)' if ok else ''}"
-
-        phi_b = _fmt(next(iter(b.values()))[2]) if b else "-"
-        phi_e = _fmt(next(iter(e.values()))[2]) if e else "-"
-        out.append(f"| {tag} | {phi_b} | {cell(b, 'P_star')} | {cell(b, 'mean_free_time')} | {phi_e} |"
-                   f" {cell(e, 'P_star')} | {r['fits']} of {r['of']} |")
-    return out
-
-
-def normalisation_rows(data):
-    """The readings of P* that need no run: the same wall stress normalised as the paper might have."""
-    out = ["", "## Readings of P* that need no new run (runs B and E between walls at their stated phi)", "",
-           "| run | phi | P* as defined | with R^2 for 4 R^2 | with the bulk density | with the bulk shear rate |"
-           " paper |",
-           "|---|---|---|---|---|---|---|"]
-    stated = {"B": 0.565, "E": 0.6}
-    for run, phi in stated.items():
-        p = next((q for q in data["points"] if q["name"] == f"couette-{run}-phi{phi:g}"), None)
-        if p is None:
-            continue
-        P = p["P_star"]["mean"]
-        rate = p.get("bulk_shear_rate")
-        bulk = P / rate**2 if rate else None
-        out.append(f"| {run} | {phi} | {_fmt(P)} | {_fmt(4 * P)} | {_fmt(P / phi)} | {_fmt(bulk)} |"
-                   f" {_fmt(data['paper'].get(run, {}).get('P_star'))} |")
-    return out
+# name -> (figure function, its subplots); the names are fidelity_report.CAPTIONS'.
+FIGURES = {
+    "fidelity_theory": (theory, dict(nrows=2, ncols=2, figsize=(9.5, 7.0))),
+    "fidelity_scan": (scan, dict(nrows=2, ncols=2, figsize=(9.5, 7.0))),
+    "fidelity_collisions": (collisions, dict(ncols=2, figsize=(10.5, 4.4))),
+}
 
 
 def main():
@@ -293,13 +194,14 @@ def main():
     ap.add_argument("--figures", required=True)
     ap.add_argument("--table", required=True)
     a = ap.parse_args()
-    with open(a.data) as f:
-        data = json.load(f)
-    theory_figure(data, a.figures)
-    scan_figure(data, a.figures)
-    collisions_figure(data, a.figures)
+    data = fidelity_report.load(a.data)
+    for name, (draw, layout) in FIGURES.items():
+        fig, axes = style.figure(**layout)
+        draw(axes, data)
+        fig.tight_layout()
+        style.save(fig, [os.path.join(a.figures, f"{name}.{x}") for x in ("png", "pdf")])
     with open(a.table, "w") as f:
-        f.write(table(data))
+        f.write(fidelity_report.markdown(data))
 
 
 if __name__ == "__main__":

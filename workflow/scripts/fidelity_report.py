@@ -1,24 +1,19 @@
-"""The report's section on why our numbers differ from the paper's (docs/FIDELITY.md).
-
-section(fidelity_json, figure_dir) -> HTML: two sentences computed from the
-study's numbers, its figures and its table. The sentences say what the
-numbers say: where no solid fraction of the scan reaches the paper's value,
-they say that instead.
+"""Why our numbers differ from the paper's (docs/FIDELITY.md), as data: two sentences computed from
+the study's numbers (sentences), its tables (tables: title, header, rows of text) and its figures'
+captions. page.py renders them in the report; markdown() writes the same tables as fidelity.md
+(for docs/FIDELITY.md). The sentences say what the numbers say: where no solid fraction of the scan
+reaches the paper's value, they say that instead.
 """
 
-import base64
 import json
 import math
-import os
 
 import numpy as np
 
+from page import fmt
+
 RUN_FOR_PAPER = "B"  # the run whose P* and mean free time the paper gives both
 SHEAR_RATE = 4.0  # 2U/Lz of the paper's cell (1/s), for its mean free time as gamma tau
-
-
-def _esc(s):
-    return str(s).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
 
 def _series(points, family, run, key):
@@ -163,27 +158,6 @@ def sentences(data):
     return first, second
 
 
-def _markdown_table_html(md):
-    rows, out = [], []
-    for line in md.splitlines():
-        if line.startswith("|") and not set(line) <= set("|-"):
-            rows.append([c.strip() for c in line.strip("|").split("|")])
-        elif line.startswith("## "):
-            if rows:
-                out.append(_table(rows))
-                rows = []
-            out.append(f"<h3>{_esc(line[3:])}</h3>")
-    if rows:
-        out.append(_table(rows))
-    return "\n".join(out)
-
-
-def _table(rows):
-    head = "".join(f"<th>{_esc(c)}</th>" for c in rows[0])
-    body = "".join("<tr>" + "".join(f"<td>{_esc(c)}</td>" for c in r) + "</tr>" for r in rows[1:])
-    return f"<table><tr>{head}</tr>{body}</table>"
-
-
 # The study's figures (workflow/rules/fidelity.smk builds these), in the report's order.
 CAPTIONS = {
     "fidelity_theory": "smooth spheres in Lees-Edwards shear: ours (filled), LSJC 1984 (solid), "
@@ -196,32 +170,112 @@ CAPTIONS = {
 }
 
 
-def _figure(path, caption):
-    if not os.path.exists(path):
-        return ""
-    b64 = base64.b64encode(open(path, "rb").read()).decode()
-    name = os.path.splitext(os.path.basename(path))[0]
-    return (f'<figure id="{name}"><img alt="{name}" src="data:image/png;base64,{b64}">'
-            f"<figcaption><b>{_esc(name)}</b>: {_esc(caption)}</figcaption></figure>")
-
-
-def summary_html(fidelity_json):
-    """The two sentences, for the top of the report."""
+def load(fidelity_json):
     with open(fidelity_json) as f:
-        data = json.load(f)
-    first, second = sentences(data)
-    return f'<p id="why"><b>Why our numbers differ from the paper\'s.</b> {_esc(first)} {_esc(second)}</p>'
+        return json.load(f)
 
 
-def section(fidelity_json, figure_dir, table_md):
-    with open(fidelity_json) as f:
-        data = json.load(f)
-    first, second = sentences(data)
-    with open(table_md) as f:
-        md = f.read()
-    figures = "\n".join(_figure(os.path.join(figure_dir, f"{name}.png"), caption) for name, caption in CAPTIONS.items())
-    return f"""<h2 id="fidelity">Why our numbers differ from the paper's (docs/FIDELITY.md)</h2>
-<p>{_esc(first)} {_esc(second)}</p>
-{figures}
-{_markdown_table_html(md)}
-"""
+def run_of(p):
+    """B, C or E for the paper runs' points; None for the smooth theory points."""
+    parts = p["name"].split("-")
+    return parts[1] if parts[0] in ("le", "couette", "reading") else None
+
+
+def value(p, key):
+    """(mean, error) of a point's quantity: a {mean, error} record or a bare number; NaN where absent."""
+    x = p.get(key)
+    if isinstance(x, dict):
+        return x["mean"], x.get("error") or 0.0
+    return (x, 0.0) if x is not None else (np.nan, 0.0)
+
+
+def _pm(p, key):
+    m, e = value(p, key)
+    return f"{fmt(m)} +- {fmt(e, 2)}"
+
+
+def theory_table(data):
+    head = ["e", "phi", "p* ours", "LSJC", "GD", "-P_zx/p ours", "LSJC", "T* ours", "LSJC", "GD", "gamma tau ours",
+            "LSJC", "work/dissipation", "collisions/CPU-s"]
+    rows = []
+    for p in sorted((p for p in data["points"] if p["name"].startswith("theory-")),
+                    key=lambda p: (-p["collision"]["restitution"], p["solid_fraction"])):
+        t = p["theory"]
+        rows.append([str(p["collision"]["restitution"]), str(p["solid_fraction"]), _pm(p, "p"),
+                     fmt(t["lsjc"]["p_star"]), fmt(t["garzo-dufty"]["p_star"]),
+                     fmt(-p["P_zx"]["mean"] / p["p"]["mean"]), fmt(t["lsjc"]["stress_ratio"]), _pm(p, "T_star"),
+                     fmt(t["lsjc"]["T_star"]), fmt(t["garzo-dufty"]["T_star"]), fmt(p["gamma_tau"]),
+                     fmt(t["lsjc"]["gamma_tau"]), fmt(p["work_over_dissipation"], 4),
+                     fmt(p["collisions_per_cpu_second"], 2)])
+    return "Smooth spheres in Lees-Edwards shear against kinetic theory", head, rows
+
+
+def scan_table(data):
+    head = ["run", "kind", "phi", "P* (walls) or P_zz*", "gamma tau", "without repeats", "repeats",
+            "free times < 1 ms", "T*", "crystalline", "bulk shear rate / (2U/Lz)", "work/dissipation", "CPU s", "note"]
+    rows = []
+    for p in sorted((p for p in data["points"] if p["name"].split("-")[0] in ("le", "couette", "reading")),
+                    key=lambda p: (p["name"].split("-")[0], run_of(p), p["solid_fraction"])):
+        family = p["name"].split("-")[0]
+        kind = family + (" " + p["name"].split("-", 2)[2] if family == "reading" else "")
+        rows.append([str(run_of(p)), kind, f"{p['solid_fraction']:.4g}",
+                     _pm(p, "P_star" if p["kind"] == "couette" else "P_zz"), fmt(p["gamma_tau"]),
+                     fmt(p.get("gamma_tau_without_repeats")), fmt(p.get("repeat_share")), fmt(p["free_below_1ms"]),
+                     _pm(p, "T_star"), fmt(p.get("crystalline_fraction")), fmt(p.get("bulk_shear_rate")),
+                     fmt(p.get("work_over_dissipation"), 4), fmt(p["cpu_seconds"]), str(p.get("note", ""))])
+    return "The paper's runs over the solid fraction", head, rows
+
+
+def normalisation_table(data):
+    """The readings of P* that need no run: the same wall stress normalised as the paper might have."""
+    head = ["run", "phi", "P* as defined", "with R^2 for 4 R^2", "with the bulk density", "with the bulk shear rate",
+            "paper"]
+    rows = []
+    for run, phi in {"B": 0.565, "E": 0.6}.items():  # the stated solid fractions
+        p = next((q for q in data["points"] if q["name"] == f"couette-{run}-phi{phi:g}"), None)
+        if p is None:
+            continue
+        P = p["P_star"]["mean"]
+        rate = p.get("bulk_shear_rate")
+        bulk = P / rate**2 if rate else None
+        rows.append([run, str(phi), fmt(P), fmt(4 * P), fmt(P / phi), fmt(bulk),
+                     fmt(data["paper"].get(run, {}).get("P_star"))])
+    return "Readings of P* that need no new run (runs B and E between walls at their stated phi)", head, rows
+
+
+def readings_table(data):
+    """Every reading of the paper's cell against the paper's numbers for runs B and E (readings)."""
+    paper = data["paper"]
+    head = ["reading", "B: phi", f"B: P* (paper {fmt(paper['B']['P_star'])})",
+            f"B: free time, s (paper {fmt(paper['B']['mean_free_time'])})", "E: phi",
+            f"E: P* (paper {fmt(paper['E']['P_star'])})", "fits"]
+
+    def cell(d, q):
+        if q not in d:
+            return "-"
+        v, ok, _ = d[q]
+        return f"{fmt(v)}{' (fits)' if ok else ''}"
+
+    rows = []
+    for tag, r in sorted(readings(data).items(), key=lambda kv: -kv[1]["fits"]):
+        b, e = r.get("B", {}), r.get("E", {})
+        phi_b = fmt(next(iter(b.values()))[2]) if b else "-"
+        phi_e = fmt(next(iter(e.values()))[2]) if e else "-"
+        rows.append([tag, phi_b, cell(b, "P_star"), cell(b, "mean_free_time"), phi_e, cell(e, "P_star"),
+                     f"{r['fits']} of {r['of']}"])
+    return "The readings against the paper's numbers (P* within 20 %, mean free time within x1.5)", head, rows
+
+
+def tables(data):
+    """The study's tables, in order: (title, header, rows of text)."""
+    return [theory_table(data), scan_table(data), normalisation_table(data), readings_table(data)]
+
+
+def markdown(data):
+    """fidelity.md: the tables as Markdown (fidelity_doc.py puts them into docs/FIDELITY.md)."""
+    lines = ["# Fidelity study: the numbers", "",
+             "Generated by `workflow/scripts/fidelity_figures.py` from `fidelity.json`."]
+    for title, head, rows in tables(data):
+        lines += ["", f"## {title}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines) + "\n"

@@ -7,33 +7,33 @@ import h5run
 import paper
 import style
 
-a = style.args(__doc__, 2)
-gr = h5run.open_h5(a.inputs[0])
-run = h5run.open_h5(a.inputs[1])
-r, g = gr["/rdf/r_star"][()], gr["/rdf/g"][()]
-fig, ax = style.figure()
-ax.plot(r, g, "k-", lw=1.0)
-ax.axhline(1.0, color="0.6", ls=":", lw=0.7)
-ax.set_xlabel("r* = r / R")
-ax.set_ylabel("g(r*)")
-ax.set_xlim(0, r[-1])
-ax.set_ylim(0, None)
-mft = h5run.mean_free_time(run)
-col = h5run.collisions(run)
-ax.set_title(style.run_label(run))
-ax.text(0.30, 0.92,
-        f"mean free time {mft:.2g} s (paper: about {paper.value('mft_A'):.2g} s)\n{int(col['total']):.3g} collisions",
-        transform=ax.transAxes, fontsize=8, va="top")
-ins = style.inset(ax, [0.55, 0.30, 0.42, 0.42])
-x = gr["/projection/position"][()]
-L = h5run.box(run)
-sigma = h5run.diameter(run)
-ins.scatter(x[:, 1], x[:, 2], s=1.5, c="k", lw=0)
-ins.set_xlim(0, L[1])
-ins.set_ylim(0, L[2])
-ins.set_aspect("equal")
-ins.set_xlabel("y", fontsize=8, labelpad=1)
-ins.set_ylabel("z", fontsize=8, labelpad=1)
-ins.tick_params(labelsize=7)
-t_end = col.get("end_time_seconds")
-style.save(fig, a, f"g(r*) over the frames of analysis.gr.window; projection: the last frame (t = {t_end:.3g} s)")
+
+def plot(ax, gr, run):
+    r, g = gr["/rdf/r_star"][()], gr["/rdf/g"][()]
+    ax.plot(r, g, "k-", lw=1.0)
+    ax.axhline(1.0, color="0.6", ls=":", lw=0.7)
+    ax.set_xlabel("r* = r / R")
+    ax.set_ylabel("g(r*)")
+    ax.set_xlim(0, r[-1])
+    ax.set_ylim(0, None)
+    mft = h5run.mean_free_time(run)
+    col = h5run.collisions(run)
+    ax.set_title(style.run_label(run))
+    ax.text(0.30, 0.92, f"mean free time {mft:.2g} s (paper: about {paper.value('mft_A'):.2g} s)\n"
+            f"{int(col['total']):.3g} collisions", transform=ax.transAxes, fontsize=8, va="top")
+    ins = style.inset(ax, [0.55, 0.30, 0.42, 0.42])
+    x = gr["/projection/position"][()]
+    L = h5run.box(run)
+    ins.scatter(x[:, 1], x[:, 2], s=1.5, c="k", lw=0)
+    ins.set_xlim(0, L[1])
+    ins.set_ylim(0, L[2])
+    ins.set_aspect("equal")
+    ins.set_xlabel("y", fontsize=8, labelpad=1)
+    ins.set_ylabel("z", fontsize=8, labelpad=1)
+    ins.tick_params(labelsize=7)
+    t_end = col.get("end_time_seconds")
+    return f"g(r*) over the frames of analysis.gr.window; projection: the last frame (t = {t_end:.3g} s)"
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

@@ -9,39 +9,41 @@ import h5run
 import paper
 import style
 
-a = style.args(__doc__, 1)
-f = h5run.open_h5(a.inputs[0])
-edges, counts = h5run.free_times(f)
-total = counts.sum()
-# S(t_c) = P(free time > t_c), at the bin edges
-surv = 1.0 - np.concatenate([[0.0], np.cumsum(counts)]) / total
-mft = h5run.mean_free_time(f)
-fig, ax = style.figure()
-keep = surv > 0
-ax.semilogx(edges[keep], surv[keep], "k-", lw=1.2, label="run B, every collision")
-# Without the repeat collisions (the pair met among a grain's last four collisions: a grain
-# rattling in its cage): a burst of them as one long free time.
-if h5run.repeat_free_times(f) is not None:
-    others = counts - h5run.repeat_free_times(f)
-    s_others = 1.0 - np.concatenate([[0.0], np.cumsum(others)]) / others.sum()
-    k2 = s_others > 0
-    ax.semilogx(edges[k2], s_others[k2], "-", color="tab:green", lw=1.0,
-                label=f"without repeats (they are {100 * (1 - others.sum() / total):.0f} % of free times)")
-    mft_bursts = mft * total / others.sum()
-    ax.axvline(mft_bursts, color="tab:green", ls="--", lw=0.8, label=f"a burst as one: {mft_bursts:.3g} s")
-ax.axvline(mft, color="tab:blue", ls="--", lw=0.8, label=f"mean free time {mft:.3g} s")
-ax.axvline(paper.value("mft_B"), color="tab:orange", ls=":", lw=0.8,
-           label=f"paper mean free time {paper.value('mft_B'):g} s")
-ax.axvline(1e-3, color="0.5", ls="-.", lw=0.7)
-below = float(np.interp(np.log10(1e-3), np.log10(edges), 1 - surv))
-ax.text(1.1e-3, 0.05, f"{100 * below:.1f} % of free times < 1e-3 s", fontsize=8, color="0.3")
-ax.set_xlabel("t_c (s)")
-ax.set_ylabel("survival probability P(free time > t_c)")
-ax.set_ylim(0, 1.02)
-# from where the first 0.1 % of free times have gone to where the last survive
-lo = edges[np.argmax(surv < 0.999)]
-ax.set_xlim(max(lo / 10, edges[0]), edges[keep][-1] * 2)
-ax.set_title(style.run_label(f))
-ax.legend(loc="upper right", framealpha=0.9)
-since = h5run.scene(f)["run"].get("free_times")
-style.save(fig, a, f"{int(total)} free times of every grain, every collision from {since} on")
+
+def plot(ax, f):
+    edges, counts = h5run.free_times(f)
+    total = counts.sum()
+    surv = h5run.survival(counts)  # at the bin edges
+    mft = h5run.mean_free_time(f)
+    keep = surv > 0
+    ax.semilogx(edges[keep], surv[keep], "k-", lw=1.2, label="run B, every collision")
+    # Without the repeat collisions (the pair met among a grain's last four collisions: a grain
+    # rattling in its cage): a burst of them as one long free time.
+    if h5run.repeat_free_times(f) is not None:
+        others = counts - h5run.repeat_free_times(f)
+        s_others = h5run.survival(others)
+        k2 = s_others > 0
+        ax.semilogx(edges[k2], s_others[k2], "-", color="tab:green", lw=1.0,
+                    label=f"without repeats (they are {100 * (1 - others.sum() / total):.0f} % of free times)")
+        mft_bursts = mft * total / others.sum()
+        ax.axvline(mft_bursts, color="tab:green", ls="--", lw=0.8, label=f"a burst as one: {mft_bursts:.3g} s")
+    ax.axvline(mft, color="tab:blue", ls="--", lw=0.8, label=f"mean free time {mft:.3g} s")
+    ax.axvline(paper.value("mft_B"), color="tab:orange", ls=":", lw=0.8,
+               label=f"paper mean free time {paper.value('mft_B'):g} s")
+    ax.axvline(1e-3, color="0.5", ls="-.", lw=0.7)
+    below = float(np.interp(np.log10(1e-3), np.log10(edges), 1 - surv))
+    ax.text(1.1e-3, 0.05, f"{100 * below:.1f} % of free times < 1e-3 s", fontsize=8, color="0.3")
+    ax.set_xlabel("t_c (s)")
+    ax.set_ylabel("survival probability P(free time > t_c)")
+    ax.set_ylim(0, 1.02)
+    # from where the first 0.1 % of free times have gone to where the last survive
+    lo = edges[np.argmax(surv < 0.999)]
+    ax.set_xlim(max(lo / 10, edges[0]), edges[keep][-1] * 2)
+    ax.set_title(style.run_label(f))
+    ax.legend(loc="upper right", framealpha=0.9)
+    since = h5run.scene(f)["run"].get("free_times")
+    return f"{int(total)} free times of every grain, every collision from {since} on"
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 1)

@@ -5,5 +5,10 @@ Inputs: B/run.h5 B/spectra.h5"""
 import paper
 import style
 
-a = style.args(__doc__, 2)
-style.pstar_figure(a.inputs[0], a.inputs[1], a, paper_window=(200, 250), paper_mean=paper.value("meanP_B"))
+
+def plot(ax, run, spectra):
+    return style.pstar_plot(ax, run, spectra, paper_window=(200, 250), paper_mean=paper.value("meanP_B"))
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

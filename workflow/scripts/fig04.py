@@ -8,31 +8,34 @@ import numpy as np
 import h5run
 import style
 
-a = style.args(__doc__, 3)
-fig, ax = style.figure()
-series = []
-for path in a.inputs:
-    f = h5run.open_h5(path)
-    sc = h5run.scene(f)
-    t, p = h5run.stress(f, "top")
-    series.append((sc["name"], t, p))
-    every = max(1, len(t) // 5000)
-    ax.plot(t[::every], p[::every], color=style.COLORS.get(sc["name"], "k"), lw=0.5, label=style.short_label(f))
-ax.set_yscale("log")
-ax.set_xlabel("t*")
-ax.set_ylabel("P* (top wall)")
-allp = np.concatenate([p for _, _, p in series])
-ax.set_ylim(max(np.percentile(allp, 0.5) / 3, 1e-3), np.percentile(allp, 99.9) * 30)
-ax.set_xlim(min(t[0] for _, t, _ in series), max(t[-1] for _, t, _ in series))
-ax.legend(loc="upper left", frameon=False, fontsize=8)
-name, t, p = series[1]
-lo, hi, clipped = h5run.clip_window((150, 165), t[0], t[-1])
-ins = style.inset(ax, [0.50, 0.56, 0.47, 0.34])
-m = (t >= lo) & (t <= hi)
-ins.plot(t[m], p[m], color=style.COLORS.get(name, "k"), lw=0.7)
-ins.text(0.02, 0.97, f"run {name}, {lo:.3g} <= t* <= {hi:.3g}", fontsize=7, transform=ins.transAxes, va="top")
-ins.tick_params(labelsize=7)
-note = None
-if clipped:
-    note = f"zoom window 150-165 t* of 250 mapped onto this run's {t[0]:g}-{t[-1]:g} t* (same fractions)"
-style.save(fig, a, note)
+
+def plot(ax, *runs):
+    series = []
+    for f in runs:
+        sc = h5run.scene(f)
+        t, p = h5run.stress(f, "top")
+        series.append((sc["name"], t, p))
+        every = max(1, len(t) // 5000)
+        ax.plot(t[::every], p[::every], color=style.COLORS.get(sc["name"], "k"), lw=0.5, label=style.short_label(f))
+    ax.set_yscale("log")
+    ax.set_xlabel("t*")
+    ax.set_ylabel("P* (top wall)")
+    allp = np.concatenate([p for _, _, p in series])
+    ax.set_ylim(max(np.percentile(allp, 0.5) / 3, 1e-3), np.percentile(allp, 99.9) * 30)
+    ax.set_xlim(min(t[0] for _, t, _ in series), max(t[-1] for _, t, _ in series))
+    ax.legend(loc="upper left", frameon=False, fontsize=8)
+    name, t, p = series[1]
+    lo, hi, clipped = h5run.clip_window((150, 165), t[0], t[-1])
+    ins = style.inset(ax, [0.50, 0.56, 0.47, 0.34])
+    m = (t >= lo) & (t <= hi)
+    ins.plot(t[m], p[m], color=style.COLORS.get(name, "k"), lw=0.7)
+    ins.text(0.02, 0.97, f"run {name}, {lo:.3g} <= t* <= {hi:.3g}", fontsize=7, transform=ins.transAxes, va="top")
+    ins.tick_params(labelsize=7)
+    note = None
+    if clipped:
+        note = f"zoom window 150-165 t* of 250 mapped onto this run's {t[0]:g}-{t[-1]:g} t* (same fractions)"
+    return note
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 3)

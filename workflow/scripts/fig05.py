@@ -4,5 +4,10 @@
 Inputs: C/run.h5 C/spectra.h5"""
 import style
 
-a = style.args(__doc__, 2)
-style.pstar_figure(a.inputs[0], a.inputs[1], a, paper_window=(50, 220))
+
+def plot(ax, run, spectra):
+    return style.pstar_plot(ax, run, spectra, paper_window=(50, 220))
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

@@ -6,5 +6,11 @@ Inputs: E/run.h5 E/spectra.h5"""
 import paper
 import style
 
-a = style.args(__doc__, 2)
-style.pstar_figure(a.inputs[0], a.inputs[1], a, paper_window=(50, 220), every=20, paper_mean=paper.value("meanP_E"))
+
+def plot(ax, run, spectra):
+    return style.pstar_plot(ax, run, spectra, paper_window=(50, 220), every=20,
+                            paper_mean=paper.value("meanP_E"))
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

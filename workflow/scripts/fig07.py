@@ -5,25 +5,27 @@ peaks, fewer pairs at r* = 2.8 and more at 3.5: partial crystallisation) and run
 Inputs: E/gr.h5 C/gr.h5"""
 import numpy as np
 
-import h5run
 import style
 
-a = style.args(__doc__, 2)
-fig, ax = style.figure()
-times = []
-for path, ls, name in ((a.inputs[0], "--", "E"), (a.inputs[1], "-", "C")):
-    f = h5run.open_h5(path)
-    r, g = f["/rdf/r_star"][()], f["/rdf/g"][()]
-    ax.plot(r, g, ls, color="k" if name == "C" else style.COLORS["E"], lw=1.1, label=style.run_label(f))
-    ft = f["/rdf/frame_time"][()] if "/rdf/frame_time" in f else []
-    times.append(f"{name}: t* {', '.join(f'{v:g}' for v in np.unique(ft))}")
-for x in (2.8, 3.5):
-    ax.axvline(x, color="0.6", ls=":", lw=0.7)
-ax.axhline(1.0, color="0.8", lw=0.6)
-ax.set_xlabel("r* = r / R")
-ax.set_ylabel("g(r*)")
-ax.set_xlim(1.5, 6.0)
-ax.set_ylim(0, None)
-ax.legend(loc="upper right", frameon=False, fontsize=8)
-style.save(fig, a, "frames averaged (/rdf/frame_time): " + "; ".join(times)
-           + " (paper: samples at t* ~ 150); dotted: r* = 2.8, 3.5")
+
+def plot(ax, e_gr, c_gr):
+    times = []
+    for f, ls, name in ((e_gr, "--", "E"), (c_gr, "-", "C")):
+        r, g = f["/rdf/r_star"][()], f["/rdf/g"][()]
+        ax.plot(r, g, ls, color="k" if name == "C" else style.COLORS["E"], lw=1.1, label=style.run_label(f))
+        ft = f["/rdf/frame_time"][()] if "/rdf/frame_time" in f else []
+        times.append(f"{name}: t* {', '.join(f'{v:g}' for v in np.unique(ft))}")
+    for x in (2.8, 3.5):
+        ax.axvline(x, color="0.6", ls=":", lw=0.7)
+    ax.axhline(1.0, color="0.8", lw=0.6)
+    ax.set_xlabel("r* = r / R")
+    ax.set_ylabel("g(r*)")
+    ax.set_xlim(1.5, 6.0)
+    ax.set_ylim(0, None)
+    ax.legend(loc="upper right", frameon=False, fontsize=8)
+    return ("frames averaged (/rdf/frame_time): " + "; ".join(times)
+            + " (paper: samples at t* ~ 150); dotted: r* = 2.8, 3.5")
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

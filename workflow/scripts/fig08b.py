@@ -8,30 +8,29 @@ import numpy as np
 import h5run
 import style
 
-a = style.args(__doc__, 1)
-f = h5run.open_h5(a.inputs[0])
-g = f["/stft"]
-t, fr, M = g["time_star"][()], g["frequency_hz"][()], g["magnitude"][()]
-if M.shape != (len(t), len(fr)):
-    M = M.T
-fig, ax = style.figure()
-at = h5run.attrs(g)
-if M.size == 0:
-    # A run shorter than one segment, or segments too short to resolve the band.
-    ax.text(0.5, 0.5, "no STFT: the run is too short for a segment that resolves the band\n"
-            f"({len(t)} segments, {len(fr)} frequencies in the band)", ha="center", va="center",
-            transform=ax.transAxes, fontsize=9)
+
+def plot(ax, f):
+    g = f["/stft"]
+    t, fr, M = g["time_star"][()], g["frequency_hz"][()], g["magnitude"][()]
+    if M.shape != (len(t), len(fr)):
+        M = M.T
+    at = h5run.attrs(g)
     ax.set_xlabel("t* (segment centre)")
     ax.set_ylabel("f (Hz)")
     ax.set_title("run E: short-time Fourier transform of P*")
-    style.save(fig, a, f"Hamming segments of {at.get('segment_samples')} samples")
-    raise SystemExit(0)
-# colour scale clipped at the 99th percentile: a start-up transient would wash out the rest
-pc = ax.pcolormesh(t, fr, M.T, shading="nearest", cmap="viridis", vmax=np.percentile(M, 99))
-cb = fig.colorbar(pc, ax=ax)
-cb.set_label("|STFT| of P* (amplitude)")
-ax.set_xlabel("t* (segment centre)")
-ax.set_ylabel("f (Hz)")
-ax.set_title("run E: short-time Fourier transform of P*")
-style.save(fig, a, f"Hamming segments of {at.get('segment_samples')} samples, hop {at.get('hop_samples')}; "
-           f"{t[0]:.3g}-{t[-1]:.3g} t* (paper: 50-150), {fr[0]:.3g}-{fr[-1]:.3g} Hz")
+    if M.size == 0:
+        # A run shorter than one segment, or segments too short to resolve the band.
+        ax.text(0.5, 0.5, "no STFT: the run is too short for a segment that resolves the band\n"
+                f"({len(t)} segments, {len(fr)} frequencies in the band)", ha="center", va="center",
+                transform=ax.transAxes, fontsize=9)
+        return f"Hamming segments of {at.get('segment_samples')} samples"
+    # colour scale clipped at the 99th percentile: a start-up transient would wash out the rest
+    pc = ax.pcolormesh(t, fr, M.T, shading="nearest", cmap="viridis", vmax=np.percentile(M, 99))
+    cb = ax.figure.colorbar(pc, ax=ax)
+    cb.set_label("|STFT| of P* (amplitude)")
+    return (f"Hamming segments of {at.get('segment_samples')} samples, hop {at.get('hop_samples')}; "
+            f"{t[0]:.3g}-{t[-1]:.3g} t* (paper: 50-150), {fr[0]:.3g}-{fr[-1]:.3g} Hz")
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 1)

@@ -9,33 +9,36 @@ import h5run
 import paper
 import style
 
-a = style.args(__doc__, 1)
-f = h5run.open_h5(a.inputs[0])
-x = f["/projection/position"][()]
-cr = f["/projection/crystalline"][()].astype(bool)
-pa = h5run.attrs(f["/projection"])
-sc = h5run.scene(f)
-Ly, Lz = sc["geometry"]["box"][1], sc["geometry"]["box"][2]
-fig, ax = style.figure(figsize=(6.4, 4.4))
-ax.scatter(x[~cr, 1], x[~cr, 2], s=4, c="0.6", lw=0, label=f"non-crystalline ({(~cr).sum()})")
-ax.scatter(x[cr, 1], x[cr, 2], s=6, c="tab:red", lw=0, label=f"crystalline ({cr.sum()})")
-zmin, zmax = f["/order/frames/z_min"][()], f["/order/frames/z_max"][()]
-if len(zmax) and np.isfinite(zmax[-1]):
-    ax.axhspan(zmin[-1], zmax[-1], color="tab:red", alpha=0.08, lw=0, label="largest crystal's z range")
-top = paper.value("crystal_top_E")
-layer = paper.claim("crystal_top_E")["layer"]  # drawn, not measured
-for z in (top, *layer):
-    ax.axhline(z, color="k", ls=":", lw=0.6)
-ax.text(1.01, top / Lz, f"paper: crystal\ntop {top:g}", transform=ax.transAxes, fontsize=7, va="center")
-ax.text(1.01, np.mean(layer) / Lz, f"layer {layer[0]:g}-{layer[1]:g}", transform=ax.transAxes, fontsize=7,
-        va="bottom")
-ax.set_xlim(0, Ly)
-ax.set_ylim(0, Lz)
-ax.set_aspect("equal")
-ax.set_xlabel("y")
-ax.set_ylabel("z")
-t = pa.get("time")
-ax.set_title(f"run E, centres on (y, z) at t* = {t:g}" if t is not None else "run E")
-ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False, fontsize=8)
-frac = f["/order/frames/crystalline_fraction"][()]
-style.save(fig, a, f"crystalline fraction per analysed frame: {', '.join(f'{v:.2f}' for v in frac)}")
+
+def plot(ax, f):
+    x = f["/projection/position"][()]
+    cr = f["/projection/crystalline"][()].astype(bool)
+    pa = h5run.attrs(f["/projection"])
+    sc = h5run.scene(f)
+    Ly, Lz = sc["geometry"]["box"][1], sc["geometry"]["box"][2]
+    ax.scatter(x[~cr, 1], x[~cr, 2], s=4, c="0.6", lw=0, label=f"non-crystalline ({(~cr).sum()})")
+    ax.scatter(x[cr, 1], x[cr, 2], s=6, c="tab:red", lw=0, label=f"crystalline ({cr.sum()})")
+    zmin, zmax = f["/order/frames/z_min"][()], f["/order/frames/z_max"][()]
+    if len(zmax) and np.isfinite(zmax[-1]):
+        ax.axhspan(zmin[-1], zmax[-1], color="tab:red", alpha=0.08, lw=0, label="largest crystal's z range")
+    top = paper.value("crystal_top_E")
+    layer = paper.claim("crystal_top_E")["layer"]  # drawn, not measured
+    for z in (top, *layer):
+        ax.axhline(z, color="k", ls=":", lw=0.6)
+    ax.text(1.01, top / Lz, f"paper: crystal\ntop {top:g}", transform=ax.transAxes, fontsize=7, va="center")
+    ax.text(1.01, np.mean(layer) / Lz, f"layer {layer[0]:g}-{layer[1]:g}", transform=ax.transAxes, fontsize=7,
+            va="bottom")
+    ax.set_xlim(0, Ly)
+    ax.set_ylim(0, Lz)
+    ax.set_aspect("equal")
+    ax.set_xlabel("y")
+    ax.set_ylabel("z")
+    t = pa.get("time")
+    ax.set_title(f"run E, centres on (y, z) at t* = {t:g}" if t is not None else "run E")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False, fontsize=8)
+    frac = f["/order/frames/crystalline_fraction"][()]
+    return f"crystalline fraction per analysed frame: {', '.join(f'{v:.2f}' for v in frac)}"
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 1, figsize=(6.4, 4.4))

@@ -8,38 +8,41 @@ import numpy as np
 import h5run
 import style
 
-a = style.args(__doc__, 1)
-f = h5run.open_h5(a.inputs[0])
-g = f["/msd"]
-tau, cr, fl = g["tau_star"][()], g["crystal"][()], g["fluid"][()]
-fig, ax = style.figure()
-m = tau > 0
-for y, lab, c, mk in ((fl, "non-crystalline", "tab:blue", "o"), (cr, "crystalline", "tab:red", "s")):
-    ok = m & np.isfinite(y) & (y > 0)
-    if ok.any():
-        ax.loglog(tau[ok], y[ok], mk + "-", ms=3, color=c, lw=0.9, label=lab)
-pos = [y[(y > 0) & m & np.isfinite(y)] for y in (cr, fl)]
-pos = [v for v in pos if len(v)]
-if pos:
-    ax.set_ylim(min(v.min() for v in pos) / 30, max(v.max() for v in pos) * 2)  # room below for the inset
-else:
-    ax.text(0.5, 0.5, "no mean square displacement: fewer than 3 trajectory frames\n(set run.trajectory)",
-            ha="center", va="center", transform=ax.transAxes, fontsize=9)
-ax.set_xlabel("tau*")
-ax.set_ylabel("<dZ*^2>")
-if pos:
-    ax.legend(loc="upper left", frameon=False)
-ax.set_title("run E: mean square displacement along z")
-p = f["/path/position"][()] if "/path/position" in f else np.empty((0, 3))
-if len(p):  # no path when no grain is ever fluid
-    sc = h5run.scene(f)
-    ins = style.inset(ax, [0.60, 0.06, 0.37, 0.30])
-    ins.plot(p[:, 0], p[:, 2], "k-", lw=0.7)
-    ins.plot(p[0, 0], p[0, 2], "go", ms=3)
-    ins.set_xlabel("x (unwrapped)", fontsize=7, labelpad=1)
-    ins.set_ylabel("z", fontsize=7, labelpad=1)
-    ins.set_ylim(0, sc["geometry"]["box"][2])
-    ins.tick_params(labelsize=6)
-    ins.set_title(f"grain {h5run.attrs(f['/path']).get('grain')}", fontsize=7, pad=2)
-at = h5run.attrs(g)
-style.save(fig, a, f"{at.get('frames')} trajectory frames; class of each grain taken at the time origin")
+
+def plot(ax, f):
+    g = f["/msd"]
+    tau, cr, fl = g["tau_star"][()], g["crystal"][()], g["fluid"][()]
+    m = tau > 0
+    for y, lab, c, mk in ((fl, "non-crystalline", "tab:blue", "o"), (cr, "crystalline", "tab:red", "s")):
+        ok = m & np.isfinite(y) & (y > 0)
+        if ok.any():
+            ax.loglog(tau[ok], y[ok], mk + "-", ms=3, color=c, lw=0.9, label=lab)
+    pos = [y[(y > 0) & m & np.isfinite(y)] for y in (cr, fl)]
+    pos = [v for v in pos if len(v)]
+    if pos:
+        ax.set_ylim(min(v.min() for v in pos) / 30, max(v.max() for v in pos) * 2)  # room below for the inset
+    else:
+        ax.text(0.5, 0.5, "no mean square displacement: fewer than 3 trajectory frames\n(set run.trajectory)",
+                ha="center", va="center", transform=ax.transAxes, fontsize=9)
+    ax.set_xlabel("tau*")
+    ax.set_ylabel("<dZ*^2>")
+    if pos:
+        ax.legend(loc="upper left", frameon=False)
+    ax.set_title("run E: mean square displacement along z")
+    p = f["/path/position"][()] if "/path/position" in f else np.empty((0, 3))
+    if len(p):  # no path when no grain is ever fluid
+        sc = h5run.scene(f)
+        ins = style.inset(ax, [0.60, 0.06, 0.37, 0.30])
+        ins.plot(p[:, 0], p[:, 2], "k-", lw=0.7)
+        ins.plot(p[0, 0], p[0, 2], "go", ms=3)
+        ins.set_xlabel("x (unwrapped)", fontsize=7, labelpad=1)
+        ins.set_ylabel("z", fontsize=7, labelpad=1)
+        ins.set_ylim(0, sc["geometry"]["box"][2])
+        ins.tick_params(labelsize=6)
+        ins.set_title(f"grain {h5run.attrs(f['/path']).get('grain')}", fontsize=7, pad=2)
+    at = h5run.attrs(g)
+    return f"{at.get('frames')} trajectory frames; class of each grain taken at the time origin"
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 1)

@@ -6,5 +6,10 @@ Inputs: F/run.h5 F/spectra.h5"""
 import paper
 import style
 
-a = style.args(__doc__, 2)
-style.pstar_figure(a.inputs[0], a.inputs[1], a, paper_window=(20, 200), paper_mean=paper.value("meanP_F"))
+
+def plot(ax, run, spectra):
+    return style.pstar_plot(ax, run, spectra, paper_window=(20, 200), paper_mean=paper.value("meanP_F"))
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

@@ -5,5 +5,10 @@
 Inputs: G/run.h5 G/spectra.h5"""
 import style
 
-a = style.args(__doc__, 2)
-style.pstar_figure(a.inputs[0], a.inputs[1], a, paper_window=(70, 240))
+
+def plot(ax, run, spectra):
+    return style.pstar_plot(ax, run, spectra, paper_window=(70, 240))
+
+
+if __name__ == "__main__":
+    style.main(__doc__, plot, 2)

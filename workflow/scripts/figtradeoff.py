@@ -55,24 +55,21 @@ def pareto(cost, err):
     return front
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--in", dest="inp", required=True)
-    ap.add_argument("--run", required=True)
-    ap.add_argument("--png", required=True)
-    ap.add_argument("--pdf", required=True)
-    a = ap.parse_args()
-    with h5py.File(a.inp, "r") as f:
-        if a.run not in f:
-            print(f"figtradeoff: {a.inp}: no run '{a.run}'", file=sys.stderr)
-            sys.exit(2)
-        g = f[a.run]["points"]
-        d = {k: g[k][()] for k in g}
-        ref = dict(f[a.run]["reference"].attrs)
+def read(path, run):
+    """(points, reference attributes) of one run of tradeoff.h5; None if the file has no such run."""
+    with h5py.File(path, "r") as f:
+        if run not in f:
+            return None
+        g = f[run]["points"]
+        return {k: g[k][()] for k in g}, dict(f[run]["reference"].attrs)
+
+
+def plot(axs, d, ref, run):
+    """The six panels (PANELS) on a 2 x 3 array of Axes, from one run's points `d` and reference `ref`."""
+    fig = axs.flat[0].figure
     axis = np.array([x.decode() if isinstance(x, bytes) else x for x in d["axis"]])
     cost = d["cpu"]
     others = d["is_reference"] == 0
-    fig, axs = plt.subplots(2, 3, figsize=(11, 6.4), constrained_layout=True)
     for ax, (key, label, scale) in zip(axs.flat, PANELS):
         err = d[key] * scale
         spread = d.get(key.replace("err_", "spread_"), np.full_like(err, np.nan)) * scale
@@ -108,10 +105,25 @@ def main():
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, bbox_to_anchor=(0.5, -0.06))
     n_ref = int(d["grains"][d["is_reference"] == 1][0])
     t_ref = d["t_star"][d["is_reference"] == 1][0]
-    fig.suptitle(f"Run {a.run}: accuracy against cost; reference (dashed) N = {n_ref}, t* = {t_ref:g}, "
+    fig.suptitle(f"Run {run}: accuracy against cost; reference (dashed) N = {n_ref}, t* = {t_ref:g}, "
                  f"mean P* = {ref['mean_P']:.3g}\nerror = root mean square over seeds of (point - reference); "
                  f"bars: spread over seeds", fontsize=10)
-    style.save(fig, a)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--in", dest="inp", required=True)
+    ap.add_argument("--run", required=True)
+    ap.add_argument("--png", required=True)
+    ap.add_argument("--pdf", required=True)
+    a = ap.parse_args()
+    got = read(a.inp, a.run)
+    if got is None:
+        print(f"figtradeoff: {a.inp}: no run '{a.run}'", file=sys.stderr)
+        sys.exit(2)
+    fig, axs = plt.subplots(2, 3, figsize=(11, 6.4), constrained_layout=True)
+    plot(axs, *got, a.run)
+    style.save(fig, (a.png, a.pdf))
 
 
 if __name__ == "__main__":

@@ -154,10 +154,20 @@ def repeats(f):
     }
 
 
+def cumulative(counts):
+    """Fraction of a histogram's counts below each of its edges (0 at the first, 1 at the last)."""
+    return np.concatenate([[0.0], np.cumsum(counts)]) / np.sum(counts)
+
+
+def survival(counts):
+    """Survival at each edge of a free-time histogram: P(free time > t)."""
+    return 1.0 - cumulative(counts)
+
+
 def fraction_free_below(f, seconds):
     """Fraction of the recorded free times below `seconds`, interpolated on the log bins."""
     e, c = free_times(f)
-    cum = np.concatenate([[0], np.cumsum(c)]) / c.sum()
+    cum = cumulative(c)
     return float(np.interp(np.log10(seconds), np.log10(np.maximum(e, 1e-300)), cum))
 
 

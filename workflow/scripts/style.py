@@ -2,7 +2,9 @@
 
     figNN.py --in FILE [FILE ...] --png OUT.png --pdf OUT.pdf
 
-Files are given in the order of FIGURES in workflow/scripts/figure_list.py.
+Files are given in the order of FIGURES in workflow/scripts/figure_list.py. Each script is a function
+of its data and an Axes, plot(ax, *files) -> a note for the bottom of the figure or None, which a
+notebook, a test or the report may call; main(doc, plot, n_in) is the command line around it.
 """
 
 import argparse
@@ -42,12 +44,12 @@ plt.rcParams.update(
 )
 
 
-def args(doc, n_in=None):
+def args(doc, n_in=None, argv=None):
     ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--in", dest="inputs", nargs="+", required=True)
     ap.add_argument("--png", required=True)
     ap.add_argument("--pdf", required=True)
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
     if n_in is not None and len(a.inputs) != n_in:
         ap.error(f"expected {n_in} input files, got {len(a.inputs)}")
     return a
@@ -57,14 +59,23 @@ def figure(**kw):
     return plt.subplots(**kw)
 
 
-def save(fig, a, note=None):
-    """Save PNG and PDF; `note` (e.g. windows clipped on a reduced run) goes bottom-left."""
+def save(fig, paths, note=None):
+    """Save the figure to each of `paths` (PNG, PDF); `note` (e.g. windows clipped on a reduced run)
+    goes bottom-left."""
     if note:
         fig.text(0.01, 0.005, note, fontsize=7, color="0.4", ha="left", va="bottom")
-    for path in (a.png, a.pdf):
+    for path in paths:
         os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
         fig.savefig(path, bbox_inches="tight")
     plt.close(fig)
+
+
+def main(doc, plot, n_in, argv=None, **figure_kw):
+    """The command line of a figure script: open its --in files (HDF5), plot them on one Axes, save."""
+    a = args(doc, n_in, argv)
+    fig, ax = figure(**figure_kw)
+    note = plot(ax, *[h5run.open_h5(p) for p in a.inputs])
+    save(fig, (a.png, a.pdf), note)
 
 
 def run_label(f):
@@ -104,13 +115,12 @@ def pdf_of(spec):
     return g["P_star"][()], g["density"][()], h5run.attrs(g)
 
 
-def pstar_figure(run_file, spectra_file, a, paper_window, every=1, paper_mean=None, title=None, inset_loc=None):
-    """P* against t* of one run with the PDF over the spectra window as an inset.
+def pstar_plot(ax, f, s, paper_window, every=1, paper_mean=None, title=None, inset_loc=None):
+    """P* against t* of one run (run.h5 `f`) with the PDF over the spectra window (spectra.h5 `s`) as an
+    inset; returns the figure's note.
 
     paper_window is the paper's inset window (for the caption); the PDF itself
     is the spectra stage's, over the scene's analysis.spectra.window."""
-    f = h5run.open_h5(run_file)
-    s = h5run.open_h5(spectra_file)
     x, dens, pa = pdf_of(s)
     wall = pa.get("wall", "top")
     t, p = pstar_series(f, wall)
@@ -118,7 +128,6 @@ def pstar_figure(run_file, spectra_file, a, paper_window, every=1, paper_mean=No
     # The paper thins Fig 6 to every 20th of ~50000 samples; a short run keeps
     # the same number of plotted points at most (all of them when fewer).
     every = max(1, min(every, len(t) // 2500))
-    fig, ax = figure()
     ax.plot(t[::every], p[::every], color=COLORS.get(h5run.scene(f)["name"], "k"), lw=0.6)
     ax.axvspan(w[0], w[1], color="0.92", zorder=-1, lw=0)
     ax.axhline(pa["mean"], color="k", ls=":", lw=0.8, label=f"mean over window {pa['mean']:.3g}")
@@ -151,4 +160,4 @@ def pstar_figure(run_file, spectra_file, a, paper_window, every=1, paper_mean=No
         )
     if every > 1:
         note = (note + "; " if note else "") + f"every {every}th point plotted"
-    save(fig, a, note)
+    return note

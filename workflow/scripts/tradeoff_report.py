@@ -8,8 +8,6 @@ Used by report.py (a section of report.html) and alone:
 """
 
 import argparse
-import base64
-import html
 import json
 import math
 import os
@@ -18,21 +16,12 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from page import Figure, esc, figure, fmt  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 TARGETS = (1, 2, 5, 10, 20, 50)  # percent, for the mean P* table
-
-
-def esc(x):
-    return html.escape(str(x))
-
-
-def fmt(v, digits=3):
-    if v is None or (isinstance(v, float) and not np.isfinite(v)):
-        return "n/a"
-    if v != 0 and (abs(v) < 1e-3 or abs(v) >= 1e4):
-        return f"{v:.{digits - 1}e}"
-    return f"{v:.{digits}g}"
 
 
 def read(path):
@@ -186,15 +175,9 @@ should be read as smoke tests; the sweep below says by how much they differ from
 
 
 def figures_html(figdir, runs):
-    out = []
-    for run in runs:
-        p = os.path.join(figdir, f"tradeoff_{run}.png")
-        if os.path.exists(p):
-            b64 = base64.b64encode(open(p, "rb").read()).decode()
-            out.append(f'<figure id="tradeoff_{run}"><img alt="tradeoff_{run}" src="data:image/png;base64,{b64}">'
-                       f"<figcaption><b>tradeoff_{run}</b>: accuracy against cost of run {run}'s sweep; the line is "
-                       f"the Pareto front.</figcaption></figure>")
-    return "\n".join(out)
+    figs = (figure(Figure(f"tradeoff_{run}", f"accuracy against cost of run {run}'s sweep; the line is the Pareto "
+                          "front.", os.path.join(figdir, f"tradeoff_{run}.png"))) for run in runs)
+    return "\n".join(x for x in figs if x)
 
 
 def section(path, figdir, profile, ci_scenes=None):
