@@ -92,25 +92,11 @@ wildcard_constraints:
     stage="init|run",
 
 
-# shear, resumed from its checkpoint when one is there (a killed shear leaves
-# <run.h5>.checkpoint); a checkpoint of another scene (edited meanwhile) or a
-# damaged one is refused by shear with exit 2: kept as .refused, start again. Shared by every shear rule.
+# shear, resumed from its checkpoint when one is there, a refused checkpoint
+# kept as .refused and the run started again (scripts/shear_resume.py). Shared by every shear rule.
 def shear_shell(scene, out):
-    return """
-        ckpt=@OUT@.checkpoint
-        : > {log}
-        if [ -e "$ckpt" ]; then
-            echo "workflow: resuming from $ckpt" >> {log}
-            rc=0
-            {params.prog} --config @SCENE@ --in {input.init} --out @OUT@ --resume >> {log} 2>&1 || rc=$?
-            if [ $rc -eq 0 ]; then exit 0; fi
-            if [ $rc -ne 2 ]; then exit $rc; fi
-            # Kept for a look, never deleted: moved aside, then the run starts again.
-            mv -f "$ckpt" "$ckpt.refused"
-            echo "workflow: the checkpoint was refused (exit 2); kept as $ckpt.refused; starting again" >> {log}
-        fi
-        {params.prog} --config @SCENE@ --in {input.init} --out @OUT@ >> {log} 2>&1
-        """.replace("@SCENE@", scene).replace("@OUT@", out)
+    return (f"{PY} {SCRIPTS}/shear_resume.py --shear {{params.prog}} --config {scene} --in {{input.init}} "
+            f"--out {out} --log {{log}}")
 
 
 SHEAR_SHELL = shear_shell("{input.scene}", "{output}")
