@@ -103,6 +103,35 @@ def test_editing_one_scene_reruns_only_that_run(ci_run):
     assert "Nothing to be done" in p.stdout + p.stderr
 
 
+def test_every_figure_draws_on_a_given_axes(ci_run):
+    # The figure scripts are functions of their files and an Axes (a notebook's, a test's).
+    import importlib
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    import fidelity_figures
+    import fidelity_report
+    import h5run
+
+    _ok(ci_run.proc)
+    for fig in FIGURES:
+        files = [h5run.open_h5(str(ci_run.profile_dir / run / name)) for run, name in FIGURES[fig]]
+        _, ax = plt.subplots()
+        note = importlib.import_module(fig).plot(ax, *files)
+        assert note is None or isinstance(note, str)
+        assert ax.has_data() or ax.tables or ax.texts, fig
+        plt.close("all")
+    data = fidelity_report.load(ci_run.profile_dir / "fidelity" / "fidelity.json")
+    for name, (draw, layout) in fidelity_figures.FIGURES.items():
+        _, axes = plt.subplots(**layout)
+        draw(axes, data)
+        assert all(ax.has_data() for ax in axes.flat), name
+        plt.close("all")
+
+
 def test_one_stage_by_file_name(ci_run):
     _ok(ci_run.proc)
     target = ci_run.profile_dir / "C" / "spectra.h5"

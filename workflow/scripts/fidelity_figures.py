@@ -25,7 +25,7 @@ import style
 MARK = {"couette": "o", "lees-edwards": "s"}
 
 
-def theory(axes, data):
+def plot_theory(axes, data):
     """Smooth spheres in Lees-Edwards shear against kinetic theory and a peer: 2 x 2 axes."""
     pts = [p for p in data["points"] if p["name"].startswith("theory-")]
     panels = [("p", "p_star", r"$p\,/\,\rho_p\sigma^2\gamma^2$", True),
@@ -68,7 +68,7 @@ def _paper_label(ax, y, text, color):
     ax.text(0.02, y, text, color=color, fontsize=8, transform=ax.get_yaxis_transform())
 
 
-def scan(axes, data):
+def plot_scan(axes, data):
     """The paper's runs over the solid fraction, between walls and in Lees-Edwards: 2 x 2 axes."""
     pts = [p for p in data["points"] if p["name"].split("-")[0] in ("le", "couette")]
     paper = data["paper"]
@@ -130,7 +130,7 @@ def scan(axes, data):
                          fontsize=11)
 
 
-def collisions(axes, data):
+def plot_collisions(axes, data):
     """Run B's grains (any run's where B was not run): impulses and free times, every collision against the
     repeats (the pair met among a grain's last four collisions): 1 x 2 axes."""
     pts = [p for p in data["points"] if p.get("histograms") and p["name"].split("-")[0] in ("le", "couette")]
@@ -182,9 +182,9 @@ def collisions(axes, data):
 
 # name -> (figure function, its subplots); the names are fidelity_report.CAPTIONS'.
 FIGURES = {
-    "fidelity_theory": (theory, dict(nrows=2, ncols=2, figsize=(9.5, 7.0))),
-    "fidelity_scan": (scan, dict(nrows=2, ncols=2, figsize=(9.5, 7.0))),
-    "fidelity_collisions": (collisions, dict(ncols=2, figsize=(10.5, 4.4))),
+    "fidelity_theory": (plot_theory, dict(nrows=2, ncols=2, figsize=(9.5, 7.0))),
+    "fidelity_scan": (plot_scan, dict(nrows=2, ncols=2, figsize=(9.5, 7.0))),
+    "fidelity_collisions": (plot_collisions, dict(ncols=2, figsize=(10.5, 4.4))),
 }
 
 

@@ -11,12 +11,12 @@ import argparse
 import os
 import sys
 
-import h5py
 import matplotlib.ticker as ticker
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 import style  # noqa: E402
+import tradeoff_report  # noqa: E402
 
 plt = style.plt
 
@@ -55,17 +55,9 @@ def pareto(cost, err):
     return front
 
 
-def read(path, run):
-    """(points, reference attributes) of one run of tradeoff.h5; None if the file has no such run."""
-    with h5py.File(path, "r") as f:
-        if run not in f:
-            return None
-        g = f[run]["points"]
-        return {k: g[k][()] for k in g}, dict(f[run]["reference"].attrs)
-
-
 def plot(axs, d, ref, run):
-    """The six panels (PANELS) on a 2 x 3 array of Axes, from one run's points `d` and reference `ref`."""
+    """The six panels (PANELS) on a 2 x 3 array of Axes, from one run's points `d` and reference `ref`
+    (tradeoff_report.read)."""
     fig = axs.flat[0].figure
     axis = np.array([x.decode() if isinstance(x, bytes) else x for x in d["axis"]])
     cost = d["cpu"]
@@ -117,12 +109,12 @@ def main():
     ap.add_argument("--png", required=True)
     ap.add_argument("--pdf", required=True)
     a = ap.parse_args()
-    got = read(a.inp, a.run)
-    if got is None:
+    data = tradeoff_report.read(a.inp)
+    if a.run not in data:
         print(f"figtradeoff: {a.inp}: no run '{a.run}'", file=sys.stderr)
         sys.exit(2)
     fig, axs = plt.subplots(2, 3, figsize=(11, 6.4), constrained_layout=True)
-    plot(axs, *got, a.run)
+    plot(axs, data[a.run]["points"], data[a.run]["reference"], a.run)
     style.save(fig, (a.png, a.pdf))
 
 

@@ -56,7 +56,7 @@ class Figure:
     path: str  # a PNG; a figure whose file is missing is left out
 
 
-def figure(f):
+def embed(f):
     """<figure id=name> with the PNG inline (base64), "" where the file is missing."""
     if not os.path.exists(f.path):
         return ""
@@ -67,7 +67,7 @@ def figure(f):
 
 
 def figures(figs):
-    return "\n".join(x for x in (figure(f) for f in figs) if x)
+    return "\n".join(x for x in (embed(f) for f in figs) if x)
 
 
 CSS = """

@@ -17,7 +17,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from page import Figure, esc, figure, fmt  # noqa: E402
+from page import Figure, embed, esc, fmt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -175,9 +175,9 @@ should be read as smoke tests; the sweep below says by how much they differ from
 
 
 def figures_html(figdir, runs):
-    figs = (figure(Figure(f"tradeoff_{run}", f"accuracy against cost of run {run}'s sweep; the line is the Pareto "
-                          "front.", os.path.join(figdir, f"tradeoff_{run}.png"))) for run in runs)
-    return "\n".join(x for x in figs if x)
+    figs = [Figure(f"tradeoff_{run}", f"accuracy against cost of run {run}'s sweep; the line is the Pareto front.",
+                   os.path.join(figdir, f"tradeoff_{run}.png")) for run in runs]
+    return "\n".join(x for x in map(embed, figs) if x)
 
 
 def section(path, figdir, profile, ci_scenes=None):
