@@ -115,10 +115,11 @@ def test_every_figure_draws_on_a_given_axes(ci_run):
     import fidelity_figures
     import fidelity_report
     import h5run
+    from figure_list import FIGURES as READS
 
     _ok(ci_run.proc)
     for fig in FIGURES:
-        files = [h5run.open_h5(str(ci_run.profile_dir / run / name)) for run, name in FIGURES[fig]]
+        files = [h5run.open_h5(str(ci_run.profile_dir / run / name)) for run, name in READS[fig]]
         _, ax = plt.subplots()
         note = importlib.import_module(fig).plot(ax, *files)
         assert note is None or isinstance(note, str)
