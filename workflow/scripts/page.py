@@ -6,6 +6,7 @@ embedded figures (report.py gathers the data; tradeoff_report.py renders its sec
 
 import base64
 import html
+import json
 import math
 import os
 from dataclasses import dataclass, field
@@ -187,8 +188,6 @@ def costs_html(costs):
 
 
 def scenes_html(scenes):
-    import json
-
     rows = []
     for run, s in scenes:
         c, g = s.get("collision", {}), s["grains"]
