@@ -71,6 +71,8 @@ def figures(figs):
     return "\n".join(x for x in (embed(f) for f in figs) if x)
 
 
+NAN = float("nan")
+
 CSS = """
 body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}
@@ -131,7 +133,7 @@ class Page:
     wl: list = None  # the W_l table's CSV rows (header first); None: no table
     figures: list = field(default_factory=list)
     costs: list = field(default_factory=list)
-    tradeoff: str = ""  # tradeoff_report.section
+    tradeoff: "Tradeoff" = None  # tradeoff_report.study
     scenes: list = field(default_factory=list)  # (run, scene dict)
     provenance: list = field(default_factory=list)
 
@@ -205,6 +207,164 @@ def provenance_html(items):
     return table(["file", "stage", "version", "input sha256", "file sha256"], rows)
 
 
+# ---------------------------------------------------------------- speed against accuracy
+
+def knobs(p, i):
+    """What a sweep point is: its grains, size, length, transient, sample, tc."""
+    tc = p["tc"][i]
+    return (f"N = {int(p['grains'][i])} (Lx = Ly = {p['size'][i]:g}), t* = {p['t_star'][i]:g}, "
+            f"transient {p['transient'][i]:g}, sample {p['sample'][i]:g}"
+            + ("" if not math.isfinite(tc) else f", tc {tc:g} s"))
+
+
+def _mean_p_table(d):
+    """The cheapest point of the sweep that gets the mean P* within X % (tradeoff_report.cheapest)."""
+    p, ref, c = d["points"], d["reference"], d["cheapest"]
+    floor = c["floor"]
+    rows = []
+    for x, i in c["rows"]:
+        note = " (not resolved: under twice the reference's error)" if x < 2 * floor else ""
+        rows.append(f"<tr><td>{x} %{esc(note)}</td><td>N = {int(p['grains'][i])}</td><td>t* = {p['t_star'][i]:g} "
+                    f"(transient {p['transient'][i]:g}, sample {p['sample'][i]:g})</td>"
+                    f"<td>{fmt(p['cpu'][i])} CPU s</td>"
+                    f"<td>{100 * p['err_mean_P'][i]:.2g} % (over {int(p['seeds'][i])} seeds; "
+                    f"block error claims {100 * p['block_se'][i]:.2g} %)</td></tr>")
+    if c["missed"] and c["best"] is not None:
+        best, missed = c["best"], c["missed"]
+        rows.insert(0, f"<tr><td>{', '.join(map(str, missed))} %</td><td colspan=4>no point of the sweep: the best is "
+                       f"{100 * p['err_mean_P'][best]:.2g} % at {esc(knobs(p, best))}</td></tr>")
+    head = ("<tr><th>mean P* within</th><th>grains</th><th>run length</th><th>cost of one run</th>"
+            "<th>measured error</th></tr>")
+    return (f"<p>Reference mean P* = {fmt(ref['mean_P'])} &plusmn; {fmt(ref['mean_P_error'])} "
+            f"({floor:.2g} %): errors below about twice that are not resolved by this sweep.</p>"
+            f"<table class=\"tradeoff-table\">{head}{''.join(rows)}</table>")
+
+
+def _points_table(d):
+    p = d["points"]
+    cols = [("axis", None), ("grains", 0), ("t_star", None), ("transient", None), ("sample", None), ("tc", None),
+            ("seeds", 0), ("cpu", None), ("collisions", None), ("mean_P", None), ("err_mean_P", 100),
+            ("block_se", 100), ("ks", None), ("ks_shape", None), ("err_skewness", None), ("err_slope_low", None),
+            ("err_slope_high", None), ("mft", None), ("err_mft", 100), ("crystal", None)]
+    names = {"t_star": "t*", "cpu": "CPU s", "err_mean_P": "mean P* err %", "block_se": "block s.e. %",
+             "ks": "KS", "ks_shape": "KS shape", "err_skewness": "skew err", "err_slope_low": "low slope err",
+             "err_slope_high": "high slope err", "mft": "mean free time s", "err_mft": "mft err %",
+             "mean_P": "mean P*", "crystal": "crystal fraction", "tc": "tc s"}
+    body = []
+    for i in range(len(p["axis"])):
+        cells = []
+        for c, scale in cols:
+            v = p[c][i]
+            if c == "axis":
+                cells.append(v)
+            elif scale == 0:
+                cells.append(str(int(v)))
+            else:
+                cells.append(fmt(v * scale) if scale else fmt(v))
+        body.append(cells)
+    return table([names.get(c, c) for c, _ in cols], body, ' class="tradeoff-points"')
+
+
+def _finite_size(run, fs):
+    if not fs.get("available"):
+        return f"<p>Run {run}: no point at the reference's length below its size: no finite-size comparison.</p>"
+    ns, nl = int(fs["small_grains"]), int(fs["large_grains"])
+    dm = fs["large_mean_P"] - fs["small_mean_P"]
+    se = math.hypot(fs["small_mean_P_error"], fs["large_mean_P_error"])
+    nsig = abs(dm) / se if se > 0 else NAN
+    shape = fs["ks_shape"]
+    floor = fs["ks_shape_between_seeds"]
+    if math.isfinite(floor):
+        shape_word = ("differs beyond the seed-to-seed noise" if shape > 2 * floor
+                      else "is within the seed-to-seed noise")
+        shape_txt = (f"KS distance of the standardised PDFs {shape:.3g} against {floor:.3g} between seeds "
+                     f"at N = {ns}: the shape {shape_word}")
+    else:
+        shape_txt = f"KS distance of the standardised PDFs {shape:.3g} (one seed: no noise floor)"
+    crys = ""
+    if math.isfinite(fs.get("large_crystal", NAN)):
+        crys = (f" Crystalline fraction {fs['small_crystal']:.3g} at N = {ns}, {fs['large_crystal']:.3g} at "
+                f"N = {nl}.")
+    return (f"<p><b>Finite size, run {run}</b> (N = {ns}, {int(fs['small_seeds'])} seeds, against N = {nl}, "
+            f"{int(fs['large_seeds'])} seed, same t*, transient and sampling): mean P* {fmt(fs['small_mean_P'])} "
+            f"&plusmn; {fmt(fs['small_mean_P_error'])} against {fmt(fs['large_mean_P'])} &plusmn; "
+            f"{fmt(fs['large_mean_P_error'])} "
+            f"(the larger by {100 * dm / fs['small_mean_P']:+.2g} %, {nsig:.1f} sigma). "
+            f"The standard deviation of P* at N = {ns} is {fs['std_ratio']:.3g} times that at N = {nl} "
+            f"(independent wall patches would give {fs['std_ratio_independent_patches']:.3g}, the ratio of the "
+            f"sides): the width of a PDF of P* depends on the wall's area, so compare shapes. "
+            f"Skewness {fmt(fs['small_skewness'])} "
+            f"against {fmt(fs['large_skewness'])}; {esc(shape_txt)}.{crys}</p>")
+
+
+def _ci(runs, profile):
+    """What each ci run misses by, where the sweep has it as a point (tradeoff_report.ci_index)."""
+    out = []
+    for run, d in runs.items():
+        p, i = d["points"], d["ci"]
+        if i is not None:
+            out.append(f"<li>Run {run}: the ci run ({knobs(p, i)}) misses the mean P* of this sweep's reference "
+                       f"by {100 * p['err_mean_P'][i]:.2g} %, the skewness by {fmt(p['err_skewness'][i])}, the PDF "
+                       f"by a KS distance of {fmt(p['ks'][i])}, the spectral slopes by "
+                       f"{fmt(p['err_slope_low'][i])} (low) and {fmt(p['err_slope_high'][i])} (high), "
+                       f"the mean free time by {100 * p['err_mft'][i]:.2g} %.</li>")
+        else:
+            lo = d["with_low_slope"]
+            out.append(f"<li>Run {run}: the ci run itself is not a point of the {esc(profile)} sweep; "
+                       f"{lo} of {len(p['axis'])} points have a low-frequency slope at all "
+                       f"(a window shorter than 1/0.5 Hz has no frequencies in the fit band).</li>")
+    return "<ul>" + "".join(out) + "</ul>"
+
+
+CI_TEXT = """<p><b>What the ci profile's reduced runs are good for.</b> They run every stage, every rule and
+every figure in a couple of minutes, on the paper's solid fractions, gap, walls and collision laws, and they catch
+any change of the bits (same seed, same result) and of the contract between stages. They are not results: their
+runs are a few t* (B) or a few hundredths of a t* (E) long, mostly start-up transient (at phi 0.565 most of the
+collisions of the first t* are spent relaxing the packing; at phi 0.6 the grains are still heating up), so the
+mean P*, the PDF and the free times are those of the start-up, and their windows are too short for the
+low-frequency slope (no frequency below 2 Hz in a window under 0.5 s) or for any STFT band. Numbers from them
+should be read as smoke tests; the sweep below says by how much they differ from a larger, longer run.</p>"""
+
+
+TRADEOFF_INTRO = ("<p>Each point of the sweep (<code>config/config.yaml: tradeoff</code>) turns one knob of the "
+                  "{profile} profile's scene (size and run length as a grid; transient, stress sample interval, "
+                  "tc one at a time) and runs with several seeds; its error is the root mean square over seeds of "
+                  "its difference from the reference, the largest and longest run, so it is what one run of that "
+                  "point can be expected to miss by. Cost: CPU seconds of one run, its packing (bash's "
+                  "<code>time</code> around initialise) and its shear (shear's own clock, "
+                  "<code>/parameters@cpu_seconds</code>); the Snakemake benchmark files' <code>cpu_time</code> is "
+                  "kept beside it in tradeoff.h5, but it samples the process every 0.5 s, then every 30 s, and "
+                  "misses the tail of each job.</p>")
+
+
+@dataclass
+class Tradeoff:
+    profile: str
+    runs: dict  # run -> tradeoff_report.read's record with its "cheapest", "ci" and "with_low_slope"
+    figures: list
+
+
+def tradeoff_html(t):
+    """The speed-against-accuracy section (tradeoff_report.study)."""
+    parts = ["<h2 id=\"tradeoff\">Speed against accuracy</h2>", TRADEOFF_INTRO.format(profile=esc(t.profile)),
+             CI_TEXT, _ci(t.runs, t.profile)]
+    for run, d in t.runs.items():
+        parts.append(f"<h3>Run {run}: to get the mean P* within X %</h3>")
+        parts.append(_mean_p_table(d))
+        parts.append(_finite_size(run, d["finite_size"]))
+        parts.append(f"<details><summary>Every point of run {run}</summary>{_points_table(d)}</details>")
+    parts.append(figures(t.figures))
+    return "\n".join(parts)
+
+
+def tradeoff_page(t):
+    """The section alone, as tradeoff.html."""
+    return (f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>granular-shear: speed against "
+            f"accuracy ({esc(t.profile)})</title><style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto}}"
+            f"table{{border-collapse:collapse;font-size:0.8em}}td,th{{border:1px solid #bbb;padding:2px 5px}}"
+            f"img{{max-width:100%}}</style></head><body>{tradeoff_html(t)}</body></html>\n")
+
+
 def render(p):
     h, n = p.head, counts(p.claims)
     note = f"<p><b>{esc(h.profile)} profile</b>: {esc(h.description)}</p>" if h.description else ""
@@ -231,7 +391,7 @@ errors for slopes. Verdict rules are in <code>workflow/claims.yaml</code>.</p>
 {figures(p.figures)}
 <h2>Cost of each run</h2>
 {costs_html(p.costs)}
-{p.tradeoff}
+{tradeoff_html(p.tradeoff) if p.tradeoff else ""}
 <h2>Scene parameters</h2>
 {scenes_html(p.scenes)}
 <h2>Provenance</h2>

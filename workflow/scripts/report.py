@@ -139,7 +139,7 @@ def main():
                      platform.node(), a.runs, a.description, fid.sentences if fid else None)
     html = page.render(page.Page(
         head, rows, fid, wl_rows(a.root), paper_figures(a.root), costs(d, a.runs),
-        tradeoff_report.section(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else "",
+        tradeoff_report.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
         scenes(d, a.runs), provenance(d, a.runs, a.scenes)))
     with open(a.out, "w") as f:
         f.write(html)
