@@ -365,6 +365,17 @@ def tradeoff_page(t):
             f"img{{max-width:100%}}</style></head><body>{tradeoff_html(t)}</body></html>\n")
 
 
+def contents_html(p):
+    """The page's sections, linked in their order (a section the page leaves out is not listed)."""
+    items = [("claims", "The paper's numbers beside ours"),
+             ("fidelity", "Why our numbers differ") if p.fidelity else None,
+             ("wl", "W_l-hat"), ("figures", "Figures"), ("costs", "Cost of each run"),
+             ("tradeoff", "Speed against accuracy") if p.tradeoff else None,
+             ("scenes", "Scene parameters"), ("provenance", "Provenance")]
+    links = " | ".join(f'<a href="#{i}">{esc(text)}</a>' for i, text in filter(None, items))
+    return f'<nav id="contents">Contents: {links}</nav>'
+
+
 def render(p):
     h, n = p.head, counts(p.claims)
     note = f"<p><b>{esc(h.profile)} profile</b>: {esc(h.description)}</p>" if h.description else ""
@@ -379,22 +390,23 @@ Claims: {n['agrees']} agree, {n['differs']} differ, {n['inconclusive']} inconclu
 verdicts differ: no verdict), {n['qualitative']} qualitative, {n['n/a']} not measured.
 A verdict stands only where every seed of the run gives it.</p>
 {note}
+{contents_html(p)}
 {why_html(h.why) if h.why else ""}
 <h2>The paper's numbers beside ours</h2>
 <p>Errors: block averages (10 blocks) for time series, standard errors over frames for structure, fit
 errors for slopes. Verdict rules are in <code>workflow/claims.yaml</code>.</p>
 {claims_html(p.claims)}
 {fidelity_html(p.fidelity) if p.fidelity else ""}
-<h2>W_l-hat of the crystal region (run E)</h2>
+<h2 id="wl">W_l-hat of the crystal region (run E)</h2>
 {wl_html(p.wl)}
-<h2>Figures</h2>
+<h2 id="figures">Figures</h2>
 {figures(p.figures)}
-<h2>Cost of each run</h2>
+<h2 id="costs">Cost of each run</h2>
 {costs_html(p.costs)}
 {tradeoff_html(p.tradeoff) if p.tradeoff else ""}
-<h2>Scene parameters</h2>
+<h2 id="scenes">Scene parameters</h2>
 {scenes_html(p.scenes)}
-<h2>Provenance</h2>
+<h2 id="provenance">Provenance</h2>
 {provenance_html(p.provenance)}
 </body></html>
 """
