@@ -383,15 +383,14 @@ def render(p):
 <html lang="en"><head><meta charset="utf-8"><title>granular-shear report: {esc(h.profile)}</title>
 <style>{CSS}</style></head><body>
 <h1>Stress fluctuations in continuously sheared dense granular materials: reproduction ({esc(h.profile)} profile)</h1>
-<p>Zamankhan et al., Phys. Rev. E 60, 7149 (1999). Generated {esc(h.generated)} on {esc(h.host)}
-by <code>workflow/scripts/report.py</code>. Runs: {esc(' '.join(h.runs))}.
-Claims: {n['agrees']} agree, {n['differs']} differ, {n['inconclusive']} inconclusive
-(outside the tolerance but within 2 standard errors), {n['seed-dependent']} seed-dependent (the seeds'
-verdicts differ: no verdict), {n['qualitative']} qualitative, {n['n/a']} not measured.
+<p>Zamankhan et al., Phys. Rev. E 60, 7149 (1999), rerun by granular-shear.</p>
+{why_html(h.why) if h.why else ""}
+<p id="verdicts"><b>The paper's {len(p.claims)} claims, judged.</b> {n['agrees']} agree, {n['differs']} differ,
+{n['inconclusive']} inconclusive (outside the tolerance but within 2 standard errors), {n['seed-dependent']}
+seed-dependent (the seeds' verdicts differ: no verdict), {n['qualitative']} qualitative, {n['n/a']} not measured.
 A verdict stands only where every seed of the run gives it.</p>
 {note}
 {contents_html(p)}
-{why_html(h.why) if h.why else ""}
 <h2>The paper's numbers beside ours</h2>
 <p>Errors: block averages (10 blocks) for time series, standard errors over frames for structure, fit
 errors for slopes. Verdict rules are in <code>workflow/claims.yaml</code>.</p>
@@ -407,6 +406,8 @@ errors for slopes. Verdict rules are in <code>workflow/claims.yaml</code>.</p>
 <h2 id="scenes">Scene parameters</h2>
 {scenes_html(p.scenes)}
 <h2 id="provenance">Provenance</h2>
+<p>Generated {esc(h.generated)} on {esc(h.host)} by <code>workflow/scripts/report.py</code>.
+Runs: {esc(' '.join(h.runs))}.</p>
 {provenance_html(p.provenance)}
 </body></html>
 """
