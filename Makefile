@@ -4,7 +4,7 @@ SNAKEMAKE := /usr/bin/snakemake
 BUILD := build
 JOBS := 2
 
-.PHONY: deps build test test-long test-cpp test-workflow lint stability paper ci fidelity-doc clean
+.PHONY: deps build programs test test-long test-cpp test-workflow lint stability paper ci fidelity-doc clean
 
 deps:
 	bash .ci/deps
@@ -13,12 +13,19 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j$(JOBS)
 
+# The five stage programs alone: all the workflow and its tests need.
+PROGRAMS := initialise shear measure-gr measure-order spectra
+programs: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j$(JOBS) --target $(PROGRAMS)
+
 # Every test: the linters, GoogleTest through ctest (unit, physics, analysis,
-# extremes, faults, fuzz), then the workflow's pytest (the ci profile end to end).
-# The cases labelled long (a 1e8-collision run) are make test-long's.
-test: build lint
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -LE long
-	$(PYTHON) -m pytest -q tests/workflow
+# extremes, faults, fuzz) and the workflow's pytest (the ci profile end to
+# end). Once the programs are built, the C++ tests build and run beside
+# pytest (tests/run_all.sh). The cases labelled long (a 1e8-collision run)
+# are make test-long's.
+test: programs lint
+	bash tests/run_all.sh $(BUILD) $(JOBS) $(PYTHON)
 
 test-long: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L long
