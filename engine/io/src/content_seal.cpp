@@ -16,7 +16,10 @@ namespace {
 // plus a little: beyond, its shape is not what was written.
 constexpr double kMostCompression = 64;
 constexpr hsize_t kSlack = 1 << 20;
-constexpr hsize_t kBlock = 64 << 20;  // bytes read at once while hashing
+// Bytes read at once while hashing: HDF5 holds the buffer and, for each chunk
+// a read spans, a copy of its selection (a few kB), so a small block keeps
+// the seal's memory flat however large the file.
+constexpr hsize_t kBlock = 1 << 20;
 
 struct Digest {
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();

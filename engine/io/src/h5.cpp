@@ -96,7 +96,8 @@ File File::open(const std::string& path) {
 namespace {
 
 // Metadata written only when flushed: no evictions, so the cache holds every
-// change until then (it grows with the metadata, a few hundred bytes a dataset).
+// change until then, and every entry read since the file was opened (a few
+// hundred bytes a dataset and a chunk); flush() reopens the file to empty it.
 Handle growing_access() {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5AC_cache_config_t config;
@@ -118,7 +119,7 @@ File File::create_growing(const std::string& path) {
   Handle fapl = growing_access();
   hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (id < 0) throw OutputError(path + ": cannot create the file" + reason() + "; expected a writable folder");
-  return File(id, path);
+  return File(id, path, true);
 }
 
 File File::open_growing(const std::string& path) {
@@ -126,22 +127,35 @@ File File::open_growing(const std::string& path) {
   Handle fapl = growing_access();
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
   if (id < 0) throw InputError(path + ": cannot open for writing (damaged); expected a run being written");
-  return File(id, path);
+  return File(id, path, true);
 }
 
-void File::flush() const {
+void File::flush() {
   errno = 0;
   if (H5Fflush(id_, H5F_SCOPE_GLOBAL) < 0)
     throw OutputError(path_ + ": cannot write the file" + reason() + "; expected a writable folder with free space");
+  if (!growing_) return;
+  // Everything is on disk: closing drops the cache and writes nothing that
+  // matters (HDF5 may shorten the file to its last allocation).
+  const herr_t closed = H5Fclose(id_);
+  const std::string why = reason();
+  Handle fapl = growing_access();
+  id_ = closed < 0 ? -1 : H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl.get());
+  if (id_ < 0)
+    throw OutputError(path_ + ": cannot open the file again after writing it" + why +
+                      "; expected a writable folder with free space");
 }
 
-File::File(File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) { other.id_ = -1; }
+File::File(File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)), growing_(other.growing_) {
+  other.id_ = -1;
+}
 
 File& File::operator=(File&& other) noexcept {
   if (this != &other) {
     close();
     id_ = other.id_;
     path_ = std::move(other.path_);
+    growing_ = other.growing_;
     other.id_ = -1;
   }
   return *this;

@@ -23,6 +23,9 @@ const char* const kSeries[] = {
 // Samples are written in blocks of this many (and before every checkpoint); a chunk holds as many.
 constexpr std::size_t kSampleBlock = 4096;
 constexpr hsize_t kTimeChunk = 1024;
+// Trajectory chunks of whole frames, about this many bytes: HDF5 keeps a few
+// hundred bytes a chunk in memory while the file grows and when it is sealed.
+constexpr hsize_t kFrameChunkBytes = 1 << 20;
 
 std::vector<double> columns(const Eigen::Matrix3Xd& m, int count) {
   return std::vector<double>(m.data(), m.data() + 3 * count);
@@ -85,7 +88,8 @@ void Recorder::start_output(const h5::File& out) {
   h5::write_attr(out, run_file::grains, "diameter", scene_.diameter);
   if (scene_.trajectory_interval) {
     h5::create_extendible<double>(out, run_file::trajectory_time, {}, kTimeChunk);
-    h5::create_extendible<float>(out, run_file::trajectory_position, {n, 3}, 1);
+    const hsize_t frames = std::clamp<hsize_t>(kFrameChunkBytes / (3 * n * sizeof(float)), 1, kTimeChunk);
+    h5::create_extendible<float>(out, run_file::trajectory_position, {n, 3}, frames);
     h5::write_attr(out, run_file::trajectory_position, "unwrapped", std::int64_t{1});
   }
   for (const Observable& o : observables()) {

@@ -35,15 +35,18 @@ class File {
   // file (and the system's reason, e.g. no space left) when that fails.
   void finish();
   // Writes everything to the file, which stays open; throws OutputError as finish() does.
-  void flush() const;
+  // A growing file is closed and opened again: its metadata cache, which never
+  // evicts, starts empty, so memory does not grow with the file.
+  void flush();
   // Lets go of the file without writing what is pending: after a failed write
   // the file stays as it was at the last flush.
   void abandon() { id_ = -1; }
 
  private:
-  File(hid_t id, std::string path) : id_(id), path_(std::move(path)) {}
+  File(hid_t id, std::string path, bool growing = false) : id_(id), path_(std::move(path)), growing_(growing) {}
   hid_t id_ = -1;
   std::string path_;
+  bool growing_ = false;
 };
 
 // Datasets. `dims` empty means one dimension of data.size(). Parent groups
