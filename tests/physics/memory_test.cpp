@@ -1,14 +1,15 @@
 // shear's peak memory does not grow with the run: a run 16 times longer, with
-// a trajectory frame every 0.0005 t* and a checkpoint every 0.2 s, peaks
-// within 1.1 times the short one, and both under 30 MB plus 2 kB a grain.
-// The long variant of docs/PERFORMANCE.md (1000 grains, 8 and 128 t*) is the
-// same measurement at the size.
+// a checkpoint every 0.2 s, peaks within 1.1 times the short one, and both
+// stay under 30 MB plus 2 kB a grain, whatever the trajectory interval.
+// The default case takes seconds; GRANULAR_MEMORY_LONG=1 adds the cases of
+// docs/PERFORMANCE.md ("Memory in long runs"), about 80 s and 800 MB of disk.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,7 @@ namespace {
 
 struct Peak {
   int code = -1;
-  long kilobytes = 0;  // the largest resident set the program had
+  long kilobytes = 0;  // the largest resident set the program had (kiB)
 };
 
 // bin/<program> with `args`, stderr to `err`; fork and exec, so that wait4 gives the program's own peak.
@@ -43,35 +44,68 @@ Peak run_measured(const std::string& program, const std::vector<std::string>& ar
   rusage usage{};
   if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid) return peak;
   peak.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  peak.kilobytes = usage.ru_maxrss;  // kB on Linux
+  peak.kilobytes = usage.ru_maxrss;
   return peak;
 }
 
-}  // namespace
+struct Case {
+  int grains;
+  double phi, trajectory, short_t_star, long_t_star;
+};
 
-TEST(Memory, PeakDoesNotGrowWithTheRunOrItsTrajectory) {
-  const int grains = 500;
-  const fs::path dir = scratch("memory");
+// One init.h5, sheared for the short and the long time; prints both peaks and holds them to the bounds.
+void expect_flat(const std::string& name, const Case& c) {
+  const fs::path dir = scratch("memory-" + name);
   auto scene = [&](double t_star) {
-    nlohmann::json j = small_couette("memory", 3, grains, 0.5, t_star);
-    j["run"]["trajectory"] = {{"t_star", 0.0005}};
+    nlohmann::json j = small_couette(name, 3, c.grains, c.phi, t_star);
+    if (c.grains > 1000) {  // four times the cell's floor, grains of the same size
+      j["geometry"]["box"] = {1.0, 1.0, 0.497};
+      j["geometry"]["walls"]["lattice"] = {20, 20};
+    }
+    j["run"]["trajectory"] = {{"t_star", c.trajectory}};
     j["run"]["checkpoint_seconds"] = 0.2;
     return write_scene(dir, j, "scene-" + std::to_string(t_star) + ".json").string();
   };
-  const std::string short_run = scene(0.25), long_run = scene(4.0), init = (dir / "init.h5").string();
+  const std::string short_run = scene(c.short_t_star), long_run = scene(c.long_t_star);
+  const std::string init = (dir / "init.h5").string();
   ASSERT_EQ(program(dir, "initialise", "--config " + short_run + " --out " + init).code, 0);
-  auto shear = [&](const std::string& config, const std::string& out) {
-    const Peak p = run_measured("shear", {"--config", config, "--in", init, "--out", (dir / out).string()},
-                                dir / (out + ".stderr"));
-    EXPECT_EQ(p.code, 0) << slurp(dir / (out + ".stderr"));
+  auto shear = [&](const std::string& config) {
+    const fs::path out = dir / "run.h5", err = dir / "shear.stderr";
+    const Peak p = run_measured("shear", {"--config", config, "--in", init, "--out", out.string()}, err);
+    EXPECT_EQ(p.code, 0) << slurp(err);
+    fs::remove(out);
     return p.kilobytes;
   };
-  const long short_peak = shear(short_run, "short.h5");  // 500 frames
-  const long long_peak = shear(long_run, "long.h5");  // 8000 frames, 48 MB of trajectory
-  const long bound = (30'000'000 + 2'000 * grains) / 1024;  // ru_maxrss counts kiB
-  EXPECT_LE(long_peak, 1.1 * short_peak) << "peak RSS " << short_peak << " kB at 0.25 t*, " << long_peak
-                                         << " kB at 4 t*: the memory grows with the run";
-  EXPECT_LE(short_peak, bound) << "peak RSS " << short_peak << " kB, over 30 MB + 2 kB a grain";
-  EXPECT_LE(long_peak, bound) << "peak RSS " << long_peak << " kB, over 30 MB + 2 kB a grain";
+  const long short_peak = shear(short_run), long_peak = shear(long_run);
+  std::printf("memory %s: %d grains at phi %g, a frame every %g t*: peak RSS %ld kB at %g t*, %ld kB at %g t*\n",
+              name.c_str(), c.grains, c.phi, c.trajectory, short_peak, c.short_t_star, long_peak, c.long_t_star);
+  const long bound = (30'000'000 + 2'000L * c.grains) / 1024;
+  EXPECT_LE(long_peak, 1.1 * short_peak) << "the memory grows with the run";
+  EXPECT_LE(short_peak, bound) << "over 30 MB + 2 kB a grain";
+  EXPECT_LE(long_peak, bound) << "over 30 MB + 2 kB a grain";
   fs::remove_all(dir);
+}
+
+bool long_cases() { return std::getenv("GRANULAR_MEMORY_LONG") != nullptr; }
+
+}  // namespace
+
+// 500 and 8000 frames of 500 grains (48 MB of trajectory): the build before
+// this test peaked at 27 and 122 MB.
+TEST(Memory, PeakDoesNotGrowWithTheRunOrItsTrajectory) { expect_flat("default", {500, 0.5, 0.0005, 0.25, 4}); }
+
+// The run: 1000 grains at phi 0.5, a frame every 0.002 t*, 8 and 128 t*.
+TEST(Memory, LongRunOfAThousandGrains) {
+  if (!long_cases()) GTEST_SKIP() << "GRANULAR_MEMORY_LONG unset";
+  expect_flat("long", {1000, 0.5, 0.002, 8, 128});
+}
+
+TEST(Memory, FourThousandGrains) {
+  if (!long_cases()) GTEST_SKIP() << "GRANULAR_MEMORY_LONG unset";
+  expect_flat("4000", {4000, 0.5, 0.002, 0.5, 8});
+}
+
+TEST(Memory, VeryShortTrajectoryInterval) {
+  if (!long_cases()) GTEST_SKIP() << "GRANULAR_MEMORY_LONG unset";
+  expect_flat("frequent", {1000, 0.5, 0.00005, 0.125, 2});
 }
