@@ -22,7 +22,8 @@ programs: deps
 # Every test: the linters, GoogleTest through ctest (unit, physics, analysis,
 # extremes, faults, fuzz) and the workflow's pytest (the ci profile end to
 # end). Once the programs are built, the C++ tests build and run beside
-# pytest (tests/run_all.sh). The cases labelled long (a 1e8-collision run)
+# pytest (tests/run_all.sh). The cases labelled long (a 1e8-collision run,
+# shear's peak memory over 128 t*)
 # are make test-long's.
 test: programs lint
 	bash tests/run_all.sh $(BUILD) $(JOBS) $(PYTHON)

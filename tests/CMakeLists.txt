@@ -34,10 +34,15 @@ foreach(t ${UNIT_TESTS})
   granular_test(unit_${t}_test unit unit/${t}_test.cpp)
 endforeach()
 
-set(PHYSICS_TESTS cooling elastic_gas lees_edwards memory robustness single_collision stages)
+set(PHYSICS_TESTS cooling elastic_gas lees_edwards memory memory_long robustness single_collision stages)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/physics ${PHYSICS_TESTS})
+# memory_long (shear's peak memory over 128 t*, 4000 grains): label long, make test-long's.
 foreach(t ${PHYSICS_TESTS})
-  granular_test(physics_${t}_test physics physics/${t}_test.cpp)
+  set(label physics)
+  if(t STREQUAL memory_long)
+    set(label long)
+  endif()
+  granular_test(physics_${t}_test ${label} physics/${t}_test.cpp)
 endforeach()
 
 add_subdirectory(extremes)
