@@ -1,4 +1,4 @@
-// The observers: a scene gets the set its recorder reads and no more, the
+// The observers: a scene gets the set of what it records and no more, the
 // loop keeps last-collision times only for an observer that reads them, sums
 // start at zero, and a hook reaches each observer of a set.
 #include <gtest/gtest.h>
@@ -39,13 +39,32 @@ nlohmann::json scene_json(const std::string& kind) {
 
 }  // namespace
 
-TEST(Observers, EachSceneKindGetsWhatItsRecorderReads) {
-  expect_set<ObserverSet<Counts, WallMomentum, Dissipation>, false>(scene_json("couette"));
+TEST(Observers, EachSceneKindGetsWhatItRecords) {
+  expect_set<ObserverSet<Counts, WallMomentum, Dissipation, VelocityProfile>, false>(scene_json("couette"));
   expect_set<ObserverSet<Counts, Virial>, false>(scene_json("periodic"));
-  expect_set<ObserverSet<Counts, Virial, VirialTensor, Dissipation>, true>(scene_json("lees-edwards"));
+  expect_set<ObserverSet<Counts, Virial, VirialTensor, Dissipation, GranularTemperature, VelocityProfile>, true>(
+      scene_json("lees-edwards"));
   nlohmann::json j = scene_json("couette");
   j["run"]["free_times"] = true;
-  expect_set<ObserverSet<Counts, WallMomentum, Dissipation, FreeTimes>, false>(j);
+  expect_set<ObserverSet<Counts, WallMomentum, Dissipation, VelocityProfile, FreeTimes>, false>(j);
+}
+
+TEST(Observers, WallsAtRestRecordNoDissipation) {
+  // Without a shear rate there is no unit to give it: the observer stays, its series goes.
+  nlohmann::json j = scene_json("couette");
+  j["geometry"]["walls"]["speed"] = 0.0;
+  const Scene still = scene_from_json(j, "<test>");
+  const Scene moving = scene_from_json(scene_json("couette"), "<test>");
+  State s;
+  s.resize(2, 0, false);
+  EXPECT_FALSE(make_observer<Dissipation>(still, s).records());
+  EXPECT_TRUE(make_observer<Dissipation>(moving, s).records());
+}
+
+TEST(Observers, EachSeriesDeclaresItsValues) {
+  static_assert(values_of(WallMomentum::series) == 4 && values_of(VirialTensor::series) == 9);
+  static_assert(values_of(Counts::series) == 0 && values_of(VelocityProfile::series) == 0);
+  EXPECT_STREQ(Virial::series[0].name, "compressibility_factor");
 }
 
 TEST(Observers, OnlyFreeTimesMakesTheLoopKeepLastCollisions) {
@@ -65,9 +84,10 @@ TEST(Observers, SumsStartAtZeroAndEveryObserverSeesEachHook) {
   s.resize(2, 0, false);
   s.diameter = 1;
   ObserverSet<Counts, Virial, Dissipation> set;
-  const Contact<false> c{0.0, 0, 1, Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
+  const Contact<false> c{0.0, 0, 1, -1, Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
   set.on_pair(c);  // a head-on elastic pair: dp = -g, nothing dissipated
-  set.on_plane(c, 1);
+  const Contact<false> plane{0.0, 0, -1, 1, Vec3::Zero(), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
+  set.on_plane(plane);
   EXPECT_EQ(set.get<Counts>().grain_grain, 1u);
   EXPECT_EQ(set.get<Counts>().grain_plane, 1u);
   EXPECT_EQ(set.get<Virial>().sum, 2.0);  // the plane adds no virial

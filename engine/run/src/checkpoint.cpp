@@ -48,6 +48,7 @@ void FieldWriter::operator()(const char* name, const Eigen::Matrix3d& m) const {
 void FieldWriter::operator()(const char* name, const std::array<Vec3, 2>& v) const {
   h5::write(f, group + name, std::vector<double>{v[0].x(), v[0].y(), v[0].z(), v[1].x(), v[1].y(), v[1].z()});
 }
+void FieldWriter::operator()(const char* name, const std::vector<double>& v) const { h5::write(f, group + name, v); }
 void FieldWriter::operator()(const char* name, const LogHistogram& h) const {
   const std::string g = group + name;
   h5::write(f, g + "/counts", h.counts);
@@ -89,6 +90,9 @@ void FieldReader::operator()(const char* name, std::array<Vec3, 2>& v) const {
   const auto x = read_sized<double>(f, group + name, 6);
   v = {Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5])};
 }
+void FieldReader::operator()(const char* name, std::vector<double>& v) const {
+  v = read_sized<double>(f, group + name, v.size());
+}
 void FieldReader::operator()(const char* name, LogHistogram& h) const {
   const std::string g = group + name;
   h.counts = read_sized<std::uint64_t>(f, g + "/counts", h.counts.size());
@@ -115,17 +119,19 @@ void load_neighbourhoods(const h5::File& f, Eigen::Matrix3Xd& centre, Eigen::Vec
 
 void save_events(const h5::File& f, const std::vector<Event>& events) {
   std::vector<double> time;
-  std::vector<std::int64_t> partner, counter, kind;
+  std::vector<std::int64_t> partner, counter, kind, side;
   for (const Event& e : events) {
     time.push_back(e.time);
     partner.push_back(e.partner);
     counter.push_back(e.partner_counter);
     kind.push_back(static_cast<std::int64_t>(e.kind));
+    side.push_back(e.side);
   }
   h5::write(f, "/checkpoint/events/time", time);
   h5::write(f, "/checkpoint/events/partner", partner);
   h5::write(f, "/checkpoint/events/partner_counter", counter);
   h5::write(f, "/checkpoint/events/kind", kind);
+  h5::write(f, "/checkpoint/events/side", side);
 }
 
 std::vector<Event> load_events(const h5::File& f) {
@@ -133,10 +139,11 @@ std::vector<Event> load_events(const h5::File& f) {
   auto partner = h5::read<std::int64_t>(f, "/checkpoint/events/partner");
   auto counter = h5::read<std::int64_t>(f, "/checkpoint/events/partner_counter");
   auto kind = h5::read<std::int64_t>(f, "/checkpoint/events/kind");
+  auto side = h5::read<std::int64_t>(f, "/checkpoint/events/side");
   std::vector<Event> events(time.size());
   for (std::size_t i = 0; i < time.size(); ++i)
     events[i] = Event{time[i], static_cast<std::int32_t>(partner[i]), static_cast<std::uint32_t>(counter[i]),
-                      static_cast<EventKind>(kind[i])};
+                      static_cast<EventKind>(kind[i]), static_cast<std::uint8_t>(side[i])};
   return events;
 }
 

@@ -130,6 +130,7 @@ class Checker {
     const auto partner = take<std::int64_t>(f, g + "partner", particles_);
     const auto counter = take<std::int64_t>(f, g + "partner_counter", particles_);
     const auto kind = take<std::int64_t>(f, g + "kind", particles_);
+    const auto side = take<std::int64_t>(f, g + "side", particles_);
     const auto n = static_cast<std::int64_t>(particles_), grains = static_cast<std::int64_t>(grains_);
     for (std::size_t i = 0; i < particles_; ++i) {
       const std::string which = "particle " + std::to_string(i) + "'s event ";
@@ -145,9 +146,9 @@ class Checker {
           (partner[i] < 0 || partner[i] >= n || partner[i] == self || (self >= grains && partner[i] >= grains)))
         refuse(g + "partner", which + "names partner " + std::to_string(partner[i]),
                "another particle, 0 to " + std::to_string(n - 1) + ", not two walls");
-      if (k == EventKind::Plane && (partner[i] < 0 || partner[i] > 1 || self >= grains || !scene_.couette()))
-        refuse(g + "partner", which + "names backstop " + std::to_string(partner[i]),
-               "0 or 1, for a grain of a Couette cell");
+      if (side[i] < 0 || side[i] > 1 || (k == EventKind::Plane && (self >= grains || !scene_.couette())))
+        refuse(g + "side", which + "names backstop " + std::to_string(side[i]),
+               "0 or 1, a plane's only for a grain of a Couette cell");
     }
   }
 
@@ -169,6 +170,9 @@ class Checker {
   }
   void check(const h5::File& f, const std::string& path, const std::array<Vec3, 2>&) const {
     finite(path, take<double>(f, path, 6));
+  }
+  void check(const h5::File& f, const std::string& path, const std::vector<double>& v) const {
+    finite(path, take<double>(f, path, v.size()));
   }
   void check(const h5::File& f, const std::string& path, const LogHistogram& h) const {
     take<std::uint64_t>(f, path + "/counts", h.counts.size());
@@ -216,15 +220,10 @@ class Checker {
     } else if (counts[2] != 0) {
       refuse(g + "counts", std::to_string(counts[2]) + " trajectory frames", "none: the scene keeps no trajectory");
     }
-    auto last = take<double>(f, g + "last", 10);
-    const double snapshot = last[8];  // the last snapshot's time: NaN before the first
-    last[8] = 0;
-    finite(g + "last", last);
-    if (counts[1] > 0 && !std::isfinite(snapshot)) refuse(g + "last", "no time for the last snapshot", "a finite time");
-    finite(g + "last_virial_tensor", take<double>(f, g + "last_virial_tensor", 9));
-    const auto bins = static_cast<std::size_t>(scene_.profile_bins);
-    finite(g + "profile_sum", take<double>(f, g + "profile_sum", bins));
-    finite(g + "profile_count", take<double>(f, g + "profile_count", bins));
+    // The last sample's time, and the last snapshot's: NaN before the first.
+    const auto last = take<double>(f, g + "last", 2);
+    finite(g + "last", {last[0]});
+    if (counts[1] > 0 && !std::isfinite(last[1])) refuse(g + "last", "no time for the last snapshot", "a finite time");
   }
 
   std::string path_;

@@ -114,7 +114,7 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
       break;
     }
     if (reason == StopReason::Time) {
-      if (until >= next) recorder.observe(until, state, observed(engine.observers));
+      if (until >= next) recorder.observe(until, state, engine.observers);
       if (until >= scene.end_time) break;
     }
     if (const std::string why = stall.check(engine.stats.collisions, engine.now()); !why.empty()) {
@@ -151,7 +151,7 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
   progress.update(engine.now() / per_unit, engine.stats.collisions, true);
   progress.finish();
 
-  recorder.finish(state, observed(engine.observers), engine.now());
+  recorder.finish(state, engine.observers, engine.now());
   h5::write_attr(f, "/parameters", "cpu_seconds", cpu_total());
   h5::write_attr(f, "/parameters", "events", static_cast<std::int64_t>(engine.stats.events));
   h5::write_attr(f, "/parameters", "neighbourhood_updates",
@@ -175,7 +175,7 @@ int run_with(const StageArgs& args, const Scene& scene, Rule rule) {
   State& state = world.state;
   Engine<Rule, Observers, kSliding> engine(world.geometry, state, rule, scene.collision.tc, kDefaultSkin,
                                            make_observers<Observers>(scene, state));
-  Recorder recorder(scene);
+  Recorder recorder(scene, engine.observers);
   const std::string checkpoint = checkpoint_path(args.out);
   remove_leftovers(checkpoint, kCheckpointWriting);  // of killed runs: we hold the output's lock
   const std::string scene_json = scene.json.dump();

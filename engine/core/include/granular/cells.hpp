@@ -107,4 +107,9 @@ class CellGrid {
   std::vector<std::int32_t> cell_;  // per particle: its cell, or -1
 };
 
+// Cells cover the box and are at least `width` wide; along a walled z they
+// reach half a diameter beyond each wall plane, so the wall hemispheres
+// (centres in the planes) are inside.
+CellGrid make_cells(const Geometry& g, double diameter, double width, int particles);
+
 }  // namespace granular

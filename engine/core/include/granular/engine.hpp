@@ -162,11 +162,6 @@ class Engine {
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
 };
 
-// Cells cover the box and are at least `width` wide; along a walled z they
-// reach half a diameter beyond each wall plane, so the wall hemispheres
-// (centres in the planes) are inside.
-CellGrid make_cells(const Geometry& g, double diameter, double width, int particles);
-
 template <class Rule, class Observers, bool kSliding>
 Engine<Rule, Observers, kSliding>::Engine(const Geometry& geometry, State& state, Rule rule, std::optional<double> tc,
                                           double skin, Observers observers)
@@ -354,7 +349,7 @@ void Engine<Rule, Observers, kSliding>::predict(int i) {
     const bool down = vi.z() < 0;
     const double gap = down ? ri.z() - geometry_.z_min : geometry_.z_max - ri.z();
     const double t = now_ + std::max(0.0, gap / std::abs(vi.z()));
-    if (t < best.time) best = Event{t, down ? 0 : 1, 0, EventKind::Plane};
+    if (t < best.time) best = Event{t, -1, 0, EventKind::Plane, down ? std::uint8_t{0} : std::uint8_t{1}};
   }
   const double sigma2 = sigma * sigma;
   for (const std::int32_t entry : near_.of(i)) {
@@ -443,7 +438,7 @@ void Engine<Rule, Observers, kSliding>::process(int i, const Event& e) {
       return;
     case EventKind::Plane:
       sync(i);
-      hit_plane(i, e.partner);
+      hit_plane(i, e.side);
       predict(i);
       return;
     case EventKind::None: return;
@@ -478,7 +473,7 @@ void Engine<Rule, Observers, kSliding>::collide(int a, int b) {
     state_.w.col(a) += dw;
     if (!wall) state_.w.col(b) += dw;
   }
-  const Contact<Rule::has_spin> contact{now_, a, b, dr, n, g, dp, state_};
+  const Contact<Rule::has_spin> contact{now_, a, b, -1, dr, n, g, dp, state_};
   if (wall) observers.on_wall(contact);
   else observers.on_pair(contact);
   ++stats.collisions;
@@ -495,7 +490,7 @@ void Engine<Rule, Observers, kSliding>::hit_plane(int a, int side) {
   const Vec3 dp = rule_.impulse(n, g, 1.0, 0.0, tc_elastic(a));
   f.v += dp;
   if constexpr (Rule::has_spin) state_.w.col(a) += spin_change(n, dp, state_.diameter);
-  observers.on_plane(Contact<Rule::has_spin>{now_, a, -2 - side, Vec3::Zero(), n, g, dp, state_}, side);
+  observers.on_plane(Contact<Rule::has_spin>{now_, a, -1, side, Vec3::Zero(), n, g, dp, state_});
   ++stats.collisions;
   note_collision(a);
 }

@@ -7,6 +7,7 @@
 // collisions and of the repeats. It reads the grains' last collision times.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "granular/log_histogram.hpp"
@@ -47,8 +48,8 @@ class FreeTimes : public Observer {
     free_time(c, c.a);
   }
   template <class C>
-  void on_plane(const C& c, int side) {
-    partners(c, -2 - side, false);
+  void on_plane(const C& c) {
+    partners(c, -2 - c.side, false);
     free_time(c, c.a);
   }
 
@@ -63,6 +64,30 @@ class FreeTimes : public Observer {
     f("counted_virial", self.counted_virial);
     f("repeat_virial", self.repeat_virial);
     f("met", self.met);
+  }
+  // The histograms under /statistics, their under- and overflow apart; the counted collisions,
+  // the repeats and their virials on /statistics/collisions.
+  template <class W>
+  void statistics(const End&, W& w) const {
+    auto regular = [](const LogHistogram& h) {
+      return std::vector<std::uint64_t>(h.counts.begin() + 1, h.counts.end() - 1);
+    };
+    w.dataset("free_time/edges", LogHistogram::edges());
+    w.dataset("free_time/counts", regular(free_times));
+    w.attribute("free_time/counts", "underflow", static_cast<std::int64_t>(free_times.counts.front()));
+    w.attribute("free_time/counts", "overflow", static_cast<std::int64_t>(free_times.counts.back()));
+    w.dataset("mean_free_time", std::vector<double>{free_times.mean()});
+    w.dataset("free_time/repeat_counts", regular(repeat_free_times));
+    w.dataset("repeat_gap/edges", LogHistogram::edges());
+    w.dataset("repeat_gap/counts", regular(repeat_gaps));
+    w.dataset("impulse/edges", LogHistogram::edges());
+    w.dataset("impulse/counts", regular(impulses));
+    w.dataset("impulse/repeat_counts", regular(repeat_impulses));
+    w.attribute("impulse", "unit", std::string("m/s (impulse per unit grain mass)"));
+    w.attribute("collisions", "counted", static_cast<std::int64_t>(impulses.samples));
+    w.attribute("collisions", "repeats", static_cast<std::int64_t>(repeats));
+    w.attribute("collisions", "counted_virial", counted_virial);
+    w.attribute("collisions", "repeat_virial", repeat_virial);
   }
 
  private:

@@ -1,12 +1,17 @@
 #pragma once
-// Observers: what a run measures of its collisions, chosen at compile time as
-// the collision rule is (Engine<Rule, Observers>). The loop calls a hook at
-// each collision, after the impulse, with the Contact; an observer owns its
-// sums and its settings, names its checkpoint group and lists the fields a
-// checkpoint keeps (`fields`), and says what it needs of the loop
-// (`reads_last_collision`). A scene that does not ask for an observer
-// compiles without it: an empty ObserverSet is no work at all.
+// Observers: what a run measures, chosen at compile time as the collision
+// rule is (Engine<Rule, Observers>). The loop calls a hook at each collision,
+// after the impulse, with the Contact. An observer owns its sums and its
+// settings and declares all that is done with them: its checkpoint group
+// (`name`) and the fields a checkpoint keeps (`fields`), the time series it
+// adds to every sample (`series`, their values from `sample`), the statistics
+// it writes at the end (`statistics`), and what it needs of the loop
+// (`reads_last_collision`). The recorder (engine/run/) writes whatever the
+// scene's set declares. A scene that does not ask for an observer compiles
+// without it: an empty ObserverSet is no work at all.
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <tuple>
 #include <type_traits>
 #include <vector>
@@ -16,18 +21,49 @@
 
 namespace granular {
 
-// One collision, as the observers see it: at `time`, grain a with b (a grain,
-// a wall particle, or -2 - side for a plane); dr = r_a - r_b (b's nearest
-// image; zero for a plane), n the unit normal from b to a, g the contact's
-// relative velocity before and dp the impulse a received (unit mass). The
-// state's last_collision is still that before this collision.
+// One collision, as the observers see it: at `time`, grain a with b (a grain
+// or a wall particle; -1 for a plane, whose `side` is 0 at the bottom and 1 at
+// the top; -1 but for a plane); dr = r_a - r_b (b's nearest image; zero for a
+// plane), n the unit normal from b to a, g the contact's relative velocity
+// before and dp the impulse a received (unit mass). The state's
+// last_collision is still that before this collision.
 template <bool kSpin>
 struct Contact {
   static constexpr bool spin = kSpin;
   double time;
-  int a, b;
+  int a, b, side;
   Vec3 dr, n, g, dp;
   const State& state;
+};
+
+// A time series an observer adds to every sample (run.sample): its element
+// under /observables (run_file::observable(name)), its unit (as docs/FORMAT.md
+// gives it) and the values one sample holds: 1, or 9 for a 3 x 3 tensor
+// (row-major).
+struct Series {
+  const char* name;
+  const char* unit;
+  int values = 1;
+};
+
+// A sample as the observers' reductions see it, taken by the recorder at
+// `time` (s), `dt` after the previous one: the state, what the recorder read
+// of it once for all (c = v - u(z), u the imposed shear profile: the
+// temperature <|c|^2> / 3 and sum c c^T over the grains) and the scene's
+// scales: the area across z and the volume (box units), the shear rate (1/s),
+// and the factor from momentum per unit area and time to P*.
+struct Sample {
+  double time, dt;
+  const State& state;
+  double temperature;
+  Eigen::Matrix3d kinetic;
+  double area, volume, shear_rate, stress_scale;
+};
+
+// The end of a run, for the statistics: its time (s) and the grains.
+struct End {
+  double time;
+  int grains;
 };
 
 // Kinetic energy (spin included) the grains gain from impulse dp at a contact point moving at g
@@ -43,24 +79,55 @@ double energy_gain(const Vec3& dp, const Vec3& g, const Vec3& n, double half_inv
   return gain;
 }
 
-// The hooks an observer leaves out do nothing.
+// What an observer leaves out does nothing: no hooks, no fields, no series, no statistics.
+// `sample` returns one sample's values of `series`, in order; a scene whose
+// observer has no use for its series there says so with `records` (its settings).
+// `statistics(end, w)` writes through w.dataset(path, values) and
+// w.attribute(path, name, value), paths under /statistics (run_file::statistic).
 struct Observer {
   static constexpr bool reads_last_collision = false;
+  static constexpr std::array<Series, 0> series{};
   template <class C>
   void on_pair(const C&) {}
   template <class C>
   void on_wall(const C&) {}
   template <class C>
-  void on_plane(const C&, int /*side*/) {}
+  void on_plane(const C&) {}
+  template <class Self, class F>
+  static void fields(Self&, F&&) {}
+  bool records() const { return true; }
+  std::array<double, 0> sample(const Sample&) { return {}; }
+  template <class W>
+  void statistics(const End&, W&) const {}
 };
 
-// An observer that sums one quantity, `sum`, its one checkpointed field.
+// The values one sample holds of an observer's series.
+template <std::size_t N>
+constexpr std::size_t values_of(const std::array<Series, N>& series) {
+  std::size_t n = 0;
+  for (const Series& s : series) n += static_cast<std::size_t>(s.values);
+  return n;
+}
+
+// An observer that sums one quantity, `sum`; `at_sample`, what it was at the previous
+// sample, for the series that difference it. Both are checkpointed.
 template <class T>
 struct Sum : Observer {
-  T sum = zero();
+  T sum = zero(), at_sample = zero();
   template <class Self, class F>
   static void fields(Self& self, F&& f) {
     f("sum", self.sum);
+    f("at_sample", self.at_sample);
+  }
+
+ protected:
+  // What the sum gained since the previous sample, which now becomes this one.
+  T since_sample() {
+    T gained;
+    if constexpr (std::is_same_v<T, std::array<Vec3, 2>>) gained = {sum[0] - at_sample[0], sum[1] - at_sample[1]};
+    else gained = sum - at_sample;
+    at_sample = sum;
+    return gained;
   }
 
  private:
@@ -71,7 +138,7 @@ struct Sum : Observer {
   }
 };
 
-// Collisions by kind.
+// Collisions by kind; at the end, with the rate per grain, in /statistics/collisions.
 struct Counts : Observer {
   static constexpr const char* name = "counts";
   std::uint64_t grain_grain = 0, grain_wall = 0, grain_plane = 0;
@@ -84,7 +151,7 @@ struct Counts : Observer {
     ++grain_wall;
   }
   template <class C>
-  void on_plane(const C&, int) {
+  void on_plane(const C&) {
     ++grain_plane;
   }
   std::uint64_t total() const { return grain_grain + grain_wall + grain_plane; }
@@ -94,30 +161,61 @@ struct Counts : Observer {
     f("grain_wall", self.grain_wall);
     f("grain_plane", self.grain_plane);
   }
+  template <class W>
+  void statistics(const End& end, W& w) const {
+    w.attribute("collisions", "total", static_cast<std::int64_t>(total()));
+    w.attribute("collisions", "grain_grain", static_cast<std::int64_t>(grain_grain));
+    w.attribute("collisions", "grain_wall", static_cast<std::int64_t>(grain_wall));
+    w.attribute("collisions", "grain_plane", static_cast<std::int64_t>(grain_plane));
+    w.attribute("collisions", "end_time_seconds", end.time);
+    // Collisions per grain per second: a pair's counts for both.
+    const double n = end.grains;
+    w.attribute("collisions", "rate_per_grain",
+                end.grains && end.time > 0 ? (2.0 * grain_grain + grain_wall + grain_plane) / (n * end.time) : 0.0);
+  }
 };
 
 // The collision virial, sum over grain-grain collisions of r_ij . dp_i (unit mass): the
-// compressibility factor of a periodic or Lees-Edwards scene.
+// compressibility factor of a periodic or Lees-Edwards scene, Z = PV/(NkT) = 1 + the virial over
+// the interval / (3 N kT dt), T the sample's temperature.
 struct Virial : Sum<double> {
   static constexpr const char* name = "virial";
+  static constexpr std::array series{Series{"compressibility_factor", "1"}};
   template <class C>
   void on_pair(const C& c) {
     sum += c.dr.dot(c.dp);
   }
+  std::array<double, 1> sample(const Sample& x) {
+    const int n = x.state.grains;
+    const double gained = since_sample();
+    return {x.temperature > 0 && n ? 1 + gained / (3.0 * n * x.temperature * x.dt) : NAN};
+  }
 };
 
-// Its tensor, sum of r_ij dp_i^T: the collisional pressure tensor under Lees-Edwards.
+// Its tensor, sum of r_ij dp_i^T: the collisional part of the pressure tensor under Lees-Edwards,
+// P = (sum c c^T + the tensor over the interval / dt) / V, the kinetic part from the sample.
 struct VirialTensor : Sum<Eigen::Matrix3d> {
   static constexpr const char* name = "virial_tensor";
+  static constexpr std::array series{Series{"stress_tensor", "rho_p sigma^2 gamma^2", 9}};
   template <class C>
   void on_pair(const C& c) {
     sum.noalias() += c.dr * c.dp.transpose();
   }
+  std::array<double, 9> sample(const Sample& x) {
+    const Eigen::Matrix3d P = (x.kinetic + since_sample() / x.dt) * (x.stress_scale / x.volume);
+    std::array<double, 9> v;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) v[3 * a + b] = P(a, b);
+    return v;
+  }
 };
 
-// The kinetic energy (with spin) the collisions took from the grains, unit mass.
+// The kinetic energy (with spin) the collisions took from the grains, unit mass; per unit volume
+// and time, in rho_p sigma^2 gamma^3, where the scene has a shear rate (`recorded`, its setting).
 struct Dissipation : Sum<double> {
   static constexpr const char* name = "dissipation";
+  static constexpr std::array series{Series{"dissipation", "rho_p sigma^2 gamma^3"}};
+  bool recorded = true;
   template <class C>
   void on_pair(const C& c) {
     sum -= energy_gain<C::spin>(c.dp, c.g, c.n, 1.0);
@@ -127,16 +225,24 @@ struct Dissipation : Sum<double> {
     sum -= energy_gain<C::spin>(c.dp, c.g, c.n, 0.5);
   }
   template <class C>
-  void on_plane(const C& c, int) {
+  void on_plane(const C& c) {
     sum -= energy_gain<C::spin>(c.dp, c.g, c.n, 0.5);
+  }
+  bool records() const { return recorded; }
+  std::array<double, 1> sample(const Sample& x) {
+    const double to_power = x.stress_scale / (x.shear_rate * x.volume * x.dt);
+    return {since_sample() * to_power};
   }
 };
 
-// The momentum each wall (bottom, top) gives the grains: the wall stresses. Which wall a
-// hemisphere belongs to is fixed when the walls are built (they move along x only).
+// The momentum each wall (bottom, top) gives the grains: the wall stresses, P* over each sample
+// interval (shear stresses positive against the wall's motion). Which wall a hemisphere belongs
+// to is fixed when the walls are built (they move along x only).
 class WallMomentum : public Sum<std::array<Vec3, 2>> {
  public:
   static constexpr const char* name = "wall_momentum";
+  static constexpr std::array series{Series{"wall_normal_stress_top", "P*"}, Series{"wall_normal_stress_bottom", "P*"},
+                                     Series{"wall_shear_stress_top", "P*"}, Series{"wall_shear_stress_bottom", "P*"}};
   WallMomentum() = default;
   // A hemisphere above mid_z is of the top wall.
   WallMomentum(const State& s, double mid_z) : first_(s.grains) {
@@ -147,8 +253,13 @@ class WallMomentum : public Sum<std::array<Vec3, 2>> {
     sum[top_[c.b - first_]] += c.dp;
   }
   template <class C>
-  void on_plane(const C& c, int side) {
-    sum[side] += c.dp;
+  void on_plane(const C& c) {
+    sum[c.side] += c.dp;
+  }
+  std::array<double, 4> sample(const Sample& x) {
+    const double to_stress = x.stress_scale / (x.area * x.dt);  // momentum per unit area and time
+    const auto [bottom, top] = since_sample();
+    return {-top.z() * to_stress, bottom.z() * to_stress, top.x() * to_stress, -bottom.x() * to_stress};
   }
 
  private:
@@ -194,8 +305,8 @@ class ObserverSet {
     each([&](auto& o) { o.on_wall(c); });
   }
   template <class C>
-  void on_plane(const C& c, int side) {
-    each([&](auto& o) { o.on_plane(c, side); });
+  void on_plane(const C& c) {
+    each([&](auto& o) { o.on_plane(c); });
   }
 
  private:

@@ -19,18 +19,20 @@ inline const std::string wall_positions = "/particles/walls/position";
 // sides, frames x N x 3 (float), and their times.
 inline const std::string trajectory_time = "/trajectory/time";
 inline const std::string trajectory_position = "/trajectory/position";
-// Flat time series, each step, time, value (MDAnalysis reads no nested observables).
+// Flat time series, each step, time, value (MDAnalysis reads no nested observables); the
+// recorder's own and those its observers declare (observers.hpp: Series).
 inline const std::string observables = "/observables";
 inline std::string observable(const std::string& name) { return "/observables/" + name; }
 // Of the wall "top" or "bottom".
 inline std::string wall_normal_stress(const std::string& wall) { return observable("wall_normal_stress_" + wall); }
 inline std::string wall_shear_stress(const std::string& wall) { return observable("wall_shear_stress_" + wall); }
-// Written at the end of the run.
-inline const std::string collisions = "/statistics/collisions";
-inline const std::string free_time = "/statistics/free_time";
-inline const std::string mean_free_time = "/statistics/mean_free_time";
-inline const std::string repeat_gap = "/statistics/repeat_gap";
-inline const std::string impulse = "/statistics/impulse";
-inline const std::string velocity_profile = "/statistics/velocity_profile";
+// Written at the end of the run, each by the observer that declares it (observers.hpp).
+inline std::string statistic(const std::string& name) { return "/statistics/" + name; }
+inline const std::string collisions = statistic("collisions");
+inline const std::string free_time = statistic("free_time");
+inline const std::string mean_free_time = statistic("mean_free_time");
+inline const std::string repeat_gap = statistic("repeat_gap");
+inline const std::string impulse = statistic("impulse");
+inline const std::string velocity_profile = statistic("velocity_profile");
 
 }  // namespace granular::run_file

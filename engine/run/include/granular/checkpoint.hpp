@@ -34,6 +34,7 @@ struct FieldWriter {
   void operator()(const char* name, double v) const;
   void operator()(const char* name, const Eigen::Matrix3d& m) const;
   void operator()(const char* name, const std::array<Vec3, 2>& v) const;
+  void operator()(const char* name, const std::vector<double>& v) const;
   void operator()(const char* name, const LogHistogram& h) const;
   void operator()(const char* name, const FreeTimes::Partners& met) const;
 };
@@ -44,6 +45,7 @@ struct FieldReader {
   void operator()(const char* name, double& v) const;
   void operator()(const char* name, Eigen::Matrix3d& m) const;
   void operator()(const char* name, std::array<Vec3, 2>& v) const;
+  void operator()(const char* name, std::vector<double>& v) const;  // of the size it has
   void operator()(const char* name, LogHistogram& h) const;
   void operator()(const char* name, FreeTimes::Partners& met) const;
 };
@@ -57,10 +59,12 @@ void load_observers(const h5::File& f, Set& set) {
   set.each([&]<class O>(O& o) { O::fields(o, FieldReader{f, observer_group(O::name)}); });
 }
 
-// The checkpoint's layout, /checkpoint@layout: 3, the engine's counts and each observer's fields
-// a dataset each (2: the counts in one; 1, unmarked: one collision log). A checkpoint of another
-// layout is refused as one of another shear.
-inline constexpr std::int64_t kCheckpointLayout = 3;
+// The checkpoint's layout, /checkpoint@layout: 4, the observers keep what the next sample
+// differences against (the recorder only its counts and times) and a backstop event its `side`
+// (3: the recorder kept the sums, a backstop was the event's partner; 2: the engine's counts in
+// one dataset; 1, unmarked: one collision log). A checkpoint of another layout is refused as one
+// of another shear.
+inline constexpr std::int64_t kCheckpointLayout = 4;
 
 // A checkpoint being written is CHECKPOINT + this + the writer's pid.
 inline constexpr const char* kCheckpointWriting = ".writing-";

@@ -1,14 +1,18 @@
 #pragma once
-// The observers a scene asks for, picked once as the rule is (rules.hpp):
-// what its recorder reads and nothing more. A Couette cell measures its walls'
-// stresses and the dissipation; a periodic gas its virial (the compressibility
-// factor); Lees-Edwards the virial, its tensor and the dissipation. Free times
-// come on top where run.free_times asks for them.
+// The observers a scene asks for, picked once as the rule is (rules.hpp): all
+// that its run records beyond the recorder's own series. A Couette cell
+// measures its walls' stresses, the dissipation and the velocity profile; a
+// periodic gas its virial (the compressibility factor); Lees-Edwards the
+// virial, its tensor (the pressure tensor), the dissipation, the granular
+// temperature and the velocity profile. Free times come on top where
+// run.free_times asks for them. To add a measurement: its observer, and a line
+// here.
 #include <type_traits>
 
 #include "granular/free_times.hpp"
 #include "granular/observers.hpp"
 #include "granular/scene.hpp"
+#include "granular/state_observers.hpp"
 
 namespace granular {
 
@@ -20,9 +24,11 @@ decltype(auto) with_observers(const Scene& scene, F&& f) {
     return f(std::type_identity<ObserverSet<Os...>>{}, s);
   };
   if (scene.lees_edwards())
-    return pick(std::type_identity<ObserverSet<Counts, Virial, VirialTensor, Dissipation>>{}, std::true_type{});
+    return pick(
+        std::type_identity<ObserverSet<Counts, Virial, VirialTensor, Dissipation, GranularTemperature, VelocityProfile>>{},
+        std::true_type{});
   if (scene.couette())
-    return pick(std::type_identity<ObserverSet<Counts, WallMomentum, Dissipation>>{}, std::false_type{});
+    return pick(std::type_identity<ObserverSet<Counts, WallMomentum, Dissipation, VelocityProfile>>{}, std::false_type{});
   return pick(std::type_identity<ObserverSet<Counts, Virial>>{}, std::false_type{});
 }
 
@@ -31,7 +37,12 @@ template <class O>
 O make_observer(const Scene& scene, const State& s) {
   if constexpr (std::is_same_v<O, WallMomentum>) return WallMomentum(s, 0.5 * scene.box.z());
   else if constexpr (std::is_same_v<O, FreeTimes>) return FreeTimes(scene.free_times_from, s.grains);
-  else return O{};
+  else if constexpr (std::is_same_v<O, VelocityProfile>) return VelocityProfile(scene.profile_bins, scene.box.z());
+  else if constexpr (std::is_same_v<O, Dissipation>) {
+    Dissipation d;
+    d.recorded = scene.has_t_star();  // walls at rest: no shear rate to scale it by
+    return d;
+  } else return O{};
 }
 
 // The scene's observers, their settings from the scene and the walls of `s`.

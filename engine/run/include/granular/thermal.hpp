@@ -6,12 +6,7 @@
 namespace granular {
 
 void thermalise(const Scene& scene, World& world);
-// <|v - u(z)|^2> / 3 of the grains, u the imposed profile (zero if periodic).
+// <|v - u(z)|^2> / 3 of the grains, u the imposed profile (shear_profile, scene.hpp).
 double fluctuation_temperature(const Scene& scene, const State& state);
-// The imposed profile: u_x(z) = U (2 z / Lz - 1) between walls, gamma (z - Lz / 2) in Lees-Edwards.
-inline double shear_profile(const Scene& scene, double z) {
-  if (scene.lees_edwards()) return scene.imposed_shear_rate * (z - 0.5 * scene.box.z());
-  return scene.walls ? scene.walls->speed * (2 * z / scene.box.z() - 1) : 0.0;
-}
 
 }  // namespace granular

@@ -76,6 +76,13 @@ struct Scene {
   double seconds(const nlohmann::json& interval, const std::string& where) const;
 };
 
+// The imposed shear profile: u_x(z) = U (2 z / Lz - 1) between walls, gamma (z - Lz / 2) in
+// Lees-Edwards, zero in a periodic box.
+inline double shear_profile(const Scene& scene, double z) {
+  if (scene.lees_edwards()) return scene.imposed_shear_rate * (z - 0.5 * scene.box.z());
+  return scene.walls ? scene.walls->speed * (2 * z / scene.box.z() - 1) : 0.0;
+}
+
 // Parses, fills defaults, validates against the schema and checks the
 // contradictions a schema cannot express. Throws InputError naming the file,
 // the JSON pointer and what was expected.
