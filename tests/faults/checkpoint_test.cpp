@@ -131,6 +131,7 @@ TEST_F(Checkpoints, IndicesOutOfRangeAreRefusedNotFollowed) {
   expect_refused(spoilt("partner-negative", events("partner", -5)), "/checkpoint/events/partner");
   expect_refused(spoilt("kind", events("kind", 200)), "/checkpoint/events/kind");
   expect_refused(spoilt("counter", events("partner_counter", -1)), "/checkpoint/events/partner_counter");
+  expect_refused(spoilt("side", events("side", 2)), "/checkpoint/events/side");
   expect_refused(spoilt("events-short",
                         [](const fs::path& c) {
                           h5_edit(c, [](hid_t f) {
@@ -227,6 +228,22 @@ TEST_F(Checkpoints, OneOfAnOlderShearIsRefusedAsSuch) {
                           reseal(c, "/checkpoint");
                         }),
                  "/checkpoint@layout: 1, a checkpoint of another version of shear");
+  // Layout 3: the recorder kept the sums the samples difference, a backstop was the event's partner.
+  expect_refused(spoilt("layout-3",
+                        [](const fs::path& c) {
+                          h5_edit(c, [](hid_t f) {
+                            H5Adelete_by_name(f, "/checkpoint", "layout", H5P_DEFAULT);
+                            const hid_t space = H5Screate(H5S_SCALAR);
+                            const hid_t a = H5Acreate_by_name(f, "/checkpoint", "layout", H5T_STD_I64LE, space,
+                                                              H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+                            const std::int64_t three = 3;
+                            H5Awrite(a, H5T_NATIVE_INT64, &three);
+                            H5Aclose(a);
+                            H5Sclose(space);
+                          });
+                          reseal(c, "/checkpoint");
+                        }),
+                 "/checkpoint@layout: 3, a checkpoint of another version of shear");
 }
 
 TEST_F(Checkpoints, Summary) {
