@@ -377,8 +377,13 @@ void Engine<Rule, Observers, kSliding>::predict(int i) {
       t = now_ + pair_time(dr, dv, sigma, growth_);
     }
     // Ties go to the lower index, so the order of a list never matters.
-    if (t < best.time || (t == best.time && best.kind == EventKind::Pair && j < best.partner))
-      best = Event{t, j, f.counter, EventKind::Pair};
+    // Field by field: a pair leaves `side` as it was, one store less on the hottest path.
+    if (t < best.time || (t == best.time && best.kind == EventKind::Pair && j < best.partner)) {
+      best.time = t;
+      best.partner = j;
+      best.partner_counter = f.counter;
+      best.kind = EventKind::Pair;
+    }
   }
   queue_.set(i, best);
 }

@@ -25,7 +25,7 @@ struct Event {
   std::int32_t partner = -1;  // Pair: the other particle
   std::uint32_t partner_counter = 0;  // partner's counter when predicted
   EventKind kind = EventKind::None;
-  std::uint8_t side = 0;  // Plane: the backstop, 0 bottom, 1 top (in the padding: 24 bytes all the same)
+  std::uint8_t side = 0;  // Plane: the backstop, 0 bottom, 1 top; unread otherwise (in the padding)
 };
 static_assert(sizeof(Event) == 24, "an event is three words; the queue moves them often");
 
