@@ -84,9 +84,9 @@ TEST(Observers, SumsStartAtZeroAndEveryObserverSeesEachHook) {
   s.resize(2, 0, false);
   s.diameter = 1;
   ObserverSet<Counts, Virial, Dissipation> set;
-  const Contact<false> c{0.0, 0, 1, -1, Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
+  const Contact<false> c{0.0, 0, 1, Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
   set.on_pair(c);  // a head-on elastic pair: dp = -g, nothing dissipated
-  const Contact<false> plane{0.0, 0, -1, 1, Vec3::Zero(), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s};
+  const PlaneContact<false> plane{{0.0, 0, -1, Vec3::Zero(), Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(2, 0, 0), s}, 1};
   set.on_plane(plane);
   EXPECT_EQ(set.get<Counts>().grain_grain, 1u);
   EXPECT_EQ(set.get<Counts>().grain_plane, 1u);

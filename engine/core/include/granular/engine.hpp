@@ -478,7 +478,7 @@ void Engine<Rule, Observers, kSliding>::collide(int a, int b) {
     state_.w.col(a) += dw;
     if (!wall) state_.w.col(b) += dw;
   }
-  const Contact<Rule::has_spin> contact{now_, a, b, -1, dr, n, g, dp, state_};
+  const Contact<Rule::has_spin> contact{now_, a, b, dr, n, g, dp, state_};
   if (wall) observers.on_wall(contact);
   else observers.on_pair(contact);
   ++stats.collisions;
@@ -495,7 +495,7 @@ void Engine<Rule, Observers, kSliding>::hit_plane(int a, int side) {
   const Vec3 dp = rule_.impulse(n, g, 1.0, 0.0, tc_elastic(a));
   f.v += dp;
   if constexpr (Rule::has_spin) state_.w.col(a) += spin_change(n, dp, state_.diameter);
-  observers.on_plane(Contact<Rule::has_spin>{now_, a, -1, side, Vec3::Zero(), n, g, dp, state_});
+  observers.on_plane(PlaneContact<Rule::has_spin>{{now_, a, -1, Vec3::Zero(), n, g, dp, state_}, side});
   ++stats.collisions;
   note_collision(a);
 }

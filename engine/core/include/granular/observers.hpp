@@ -22,18 +22,24 @@
 namespace granular {
 
 // One collision, as the observers see it: at `time`, grain a with b (a grain
-// or a wall particle; -1 for a plane, whose `side` is 0 at the bottom and 1 at
-// the top; -1 but for a plane); dr = r_a - r_b (b's nearest image; zero for a
-// plane), n the unit normal from b to a, g the contact's relative velocity
-// before and dp the impulse a received (unit mass). The state's
-// last_collision is still that before this collision.
+// or a wall particle); dr = r_a - r_b (b's nearest image), n the unit normal
+// from b to a, g the contact's relative velocity before and dp the impulse a
+// received (unit mass). The state's last_collision is still that before this
+// collision.
 template <bool kSpin>
 struct Contact {
   static constexpr bool spin = kSpin;
   double time;
-  int a, b, side;
+  int a, b;
   Vec3 dr, n, g, dp;
   const State& state;
+};
+
+// A grain against a backstop (on_plane): b is -1 and dr zero; `side` says which, 0 the bottom,
+// 1 the top. A type of its own, so a pair's contact carries nothing it does not use.
+template <bool kSpin>
+struct PlaneContact : Contact<kSpin> {
+  int side;
 };
 
 // A time series an observer adds to every sample (run.sample): its element
