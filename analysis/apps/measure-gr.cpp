@@ -37,9 +37,11 @@ int main(int argc, char** argv) {
     double r_star_max = cfg["r_star_max"].get<double>();
     double cap = 0.5 * std::min(box.length.x(), box.length.y()) / radius;
     if (box.periodic[2]) cap = std::min(cap, 0.5 * box.length.z() / radius);
+    // Said once the output is written: a refusal must stay the only line (README, exit codes).
+    std::string capped;
     if (r_star_max > cap) {
-      std::cerr << "measure-gr: /analysis/gr/r_star_max " << r_star_max << " exceeds half the periodic side; using "
-                << cap << "\n";
+      capped = "measure-gr " + scene.name + ": /analysis/gr/r_star_max " + shown(r_star_max) +
+               " exceeds half the periodic side; used " + shown(cap) + "\n";
       r_star_max = cap * (1 - 1e-12);  // back to a length, r_max stays within half the side
     }
     const int bins = cfg["bins"].get<int>();
@@ -82,8 +84,8 @@ int main(int argc, char** argv) {
       h5::write(f, "/projection/position", centres, {static_cast<hsize_t>(x.rows()), 3});
       h5::write_attr(f, "/projection", "time", times.back());
     });
-    std::cerr << "measure-gr " << scene.name << ": " << r.frames << " frames, g(sigma+) = " << contact_value(r)
-              << " -> " << args.out << "\n";
+    std::cerr << capped << "measure-gr " << scene.name << ": " << r.frames
+              << " frames, g(sigma+) = " << contact_value(r) << " -> " << args.out << "\n";
     return 0;
   });
 }

@@ -2,7 +2,7 @@
 // with NaN results and exit 0: an empty analysis.order.l, neighbours at or
 // above the grain count, a huge cutoff_star, a tiny r_star_max, too few g(r)
 // bins, a reversed fit band, measure-gr on grains all at one height,
-// --config naming a folder. Each is refused with exit 2 and one line naming
+// --config naming a folder, integer positions with a capped r_star_max. Each is refused with exit 2 and one line naming
 // the key, and nothing is left in the output folder.
 #include <gtest/gtest.h>
 
@@ -85,6 +85,21 @@ TEST_F(AnalysisSettings, DegeneratePositionsAndAFolderForAConfig) {
   fs::create_directories(dir_ / "a-folder.json");
   for (const std::string stage : {"measure-gr", "measure-order", "spectra"})
     expect_refused(stage, "folder-" + stage, (dir_ / "a-folder.json").string(), dir_ / "run.h5", "--config");
+}
+
+// hdf5-fuzzer case 1312 (seed 1): positions rewritten as int64 and resealed, with an r_star_max past
+// half the periodic side. The note that it was capped once came ahead of the refusal, a second line.
+TEST_F(AnalysisSettings, HdfFuzzerCase1312IntegerPositionsWithACappedRStarMax) {
+  const fs::path ints = dir_ / "int64.run.h5";
+  fs::copy_file(dir_ / "run.h5", ints);
+  h5_edit(ints, [](hid_t f) {
+    std::vector<hsize_t> dims;
+    const auto r = h5_values<double>(f, "/particles/grains/position/value", &dims);
+    h5_replace(f, "/particles/grains/position/value", std::vector<std::int64_t>(r.begin(), r.end()), dims);
+  });
+  reseal(ints, "/parameters");
+  const std::string config = write_scene(dir_, with(good_scene(), "/analysis/gr/r_star_max", 50), "capped.json").string();
+  expect_refused("measure-gr", "int64-capped", config, ints, "/particles/grains/position/value");
 }
 
 // Last (one process runs them in order): the count, as a row of docs/STABILITY.md.

@@ -4,7 +4,7 @@
 // API (other shapes, types, NaN, infinities, huge values, removal), with or
 // without a fresh checksum. Every outcome must be exit 0 with the result of
 // the untouched input (for an edit hidden by a fresh checksum: any result),
-// or exit 2 with one line; never a signal, a timeout, exit 1; the input
+// or exit 2 with one line, the refusal (one_refusal); never a signal, a timeout, exit 1; the input
 // byte-identical afterwards and nothing left beside the output.
 //
 //   hdf5-fuzzer [--cases N] [--seed S] [--keep]     (GRANULAR_FUZZ_CASES=N also sets N)
@@ -13,6 +13,7 @@
 // GRANULAR_FUZZ_CASES=20000 build/bin/hdf5-fuzzer. Exit 1 lists what failed.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,8 +30,10 @@ using nlohmann::json;
 
 namespace {
 
+const std::string kScene = "fuzz";  // the scene's name, which progress lines carry
+
 json scene() {
-  json j = small_couette_measured("fuzz", 12, 120, 0.1);
+  json j = small_couette_measured(kScene, 12, 120, 0.1);
   j["run"]["end"] = {{"t_star", 6}};
   j["run"]["checkpoint_seconds"] = 0.02;
   return j;
@@ -49,6 +52,22 @@ std::vector<std::string> datasets(const fs::path& file) {
       &out);
   H5Fclose(f);
   return out;
+}
+
+// Exit 2's contract: the refusal, "STAGE: ...", is the last line and the only one of its kind. Lines
+// before it may only be the progress lines of a stage already at work ("STAGE fuzz: ..."): a warning
+// ahead of a refusal reads as a second refusal.
+bool one_refusal(const std::string& printed, const std::string& stage) {
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, end; at < printed.size(); at = end + 1) {
+    end = printed.find('\n', at);
+    if (end == std::string::npos) return false;  // a line cut short
+    lines.push_back(printed.substr(at, end - at));
+  }
+  if (lines.empty() || lines.back().rfind(stage + ": ", 0) != 0) return false;
+  lines.pop_back();
+  return std::all_of(lines.begin(), lines.end(),
+                     [&](const std::string& l) { return l.rfind(stage + " " + kScene + ": ", 0) == 0; });
 }
 
 struct Target {
@@ -113,10 +132,8 @@ class Campaign {
     const std::string printed = slurp(err);
     fs::remove(err);
     std::string finding;
-    const auto line = printed.find(t.stage + ": ");
     if (code == 2) {
-      if (line == std::string::npos || std::count(printed.begin() + static_cast<long>(line), printed.end(), '\n') != 1)
-        finding = "exit 2 without exactly one line";
+      if (!one_refusal(printed, t.stage)) finding = "exit 2 without exactly one line";
     } else if (code == 0) {
       if (!hidden && !same_results(t.baseline, result))
         finding = "exit 0 with a result other than the untouched input's";

@@ -1,8 +1,9 @@
 """Our files in the field's own tools (issue 17), on the ci run E's outputs:
 MDAnalysis's H5MD reader opens init.h5 and run.h5 (positions, velocities,
 box and times equal ours); ParaView (pvpython under xvfb-run: its offscreen
-mode still wants an X display) reads the XDMF sidecar and renders the last
-snapshot to a PNG. The GSD export is opened with gsd in test_workflow.py.
+mode still wants an X display) reads the XDMF sidecar with each of its two
+readers (XDMF Reader, Xdmf3 Reader) and renders the last snapshot to a PNG.
+The GSD export is opened with gsd in test_workflow.py.
 """
 
 import os
@@ -45,13 +46,16 @@ def test_mdanalysis_reads_init_and_run(ci_run):
             np.testing.assert_allclose(ts.dimensions, list(np.diagonal(box[i])) + [90, 90, 90], rtol=1e-6)
 
 
-def test_paraview_renders_a_snapshot(ci_run, tmp_path):
+@pytest.mark.parametrize("reader", ["XDMFReader", "Xdmf3ReaderS"])
+def test_paraview_renders_a_snapshot(ci_run, tmp_path, reader):
+    """Both readers ParaView's open dialog offers for run.xdmf: the legacy one and Xdmf3."""
     pvpython, xvfb = shutil.which("pvpython"), shutil.which("xvfb-run")
     assert pvpython and xvfb, "pvpython or xvfb-run missing: bash .ci/deps installs python3-paraview and xvfb"
     _ok(ci_run)
     xdmf = ci_run.profile_dir / "E" / "run.xdmf"
-    png = tmp_path / "E-last-snapshot.png"
-    cmd = [xvfb, "-a", "-s", "-screen 0 1024x768x24", pvpython, os.path.join(HERE, "pv_render.py"), str(xdmf), str(png)]
+    png = tmp_path / f"E-last-snapshot-{reader}.png"
+    script = os.path.join(HERE, "pv_render.py")
+    cmd = [xvfb, "-a", "-s", "-screen 0 1024x768x24", pvpython, script, str(xdmf), str(png), reader]
     # Twice at most: an X server that fails to come up under load is not ours to test.
     errors = []
     for _ in range(2):
@@ -64,9 +68,14 @@ def test_paraview_renders_a_snapshot(ci_run, tmp_path):
         print("\npvpython failed once, then rendered:\n" + errors[0])
     last = [line for line in p.stdout.splitlines() if line.startswith("points")][-1].split()
     with h5py.File(ci_run.profile_dir / "E" / "run.h5") as f:
-        grains = f["/particles/grains/position/value"].shape
-        walls = f["/particles/walls/position/value"].shape[1]
-    assert int(last[1]) == grains[1] + walls and int(last[3]) == grains[0], last
+        grains = f["/particles/grains/position/value"]
+        walls = f["/particles/walls/position/value"]
+        frames, points = grains.shape[0], grains.shape[1] + walls.shape[1]
+        shown = np.concatenate([grains[-1], walls[-1]])
+    # Every grain and hemisphere, one vertex cell each (else nothing is drawn), at the last frame's places.
+    assert int(last[1]) == points and int(last[3]) == points and int(last[5]) == frames, last
+    bounds = np.array(last[7:13], dtype=float).reshape(3, 2)
+    np.testing.assert_allclose(bounds, np.stack([shown.min(axis=0), shown.max(axis=0)], axis=1), rtol=1e-7, atol=1e-12)
     import matplotlib.image
 
     image = matplotlib.image.imread(str(png))
@@ -75,4 +84,8 @@ def test_paraview_renders_a_snapshot(ci_run, tmp_path):
     colours = np.unique((image[..., :3] * 255).astype(np.uint8).reshape(-1, 3), axis=0)
     background = (image[..., :3] == image[0, 0, :3]).all(axis=-1).mean()
     assert len(colours) > 100 and background < 0.97, (len(colours), background)
-    print(f"\nParaView rendered {png}")
+    # Coloured by velocity (red and blue), not left a solid grey: strongly saturated pixels.
+    rgb = image[..., :3]
+    saturated = (rgb.max(axis=-1) - rgb.min(axis=-1) > 0.3).mean()
+    assert saturated > 0.01, saturated
+    print(f"\nParaView ({reader}) rendered {png}")

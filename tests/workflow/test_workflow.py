@@ -145,8 +145,8 @@ def test_gsd_and_xdmf_by_file_name(ci_run):
             assert len(t) == n[0]
             assert (t[0].particles.typeid == 0).sum() == n[1]
     x = ET.parse(ci_run.profile_dir / "E" / "run.xdmf")
-    refs = [d.text for d in x.iter("DataItem") if d.get("Format") == "HDF"]
-    assert refs and all(r.split(":")[0] == "run.h5" for r in refs)
+    refs = [d.text for d in x.iter("DataItem") if d.get("Format") == "Binary"]
+    assert refs and all(r == "run.h5" for r in refs)
 
 
 @pytest.mark.parametrize(

@@ -5,7 +5,13 @@ The sidecar points into the HDF5 file by its relative name (keep the two
 side by side): a temporal collection with one polyvertex grid per snapshot,
 its positions, velocities and periodic images as attributes, and the wall
 hemispheres as a second grid when the file has them. ParaView reads it with
-its "XDMF Reader" (libXdmf 2); its Xdmf3 readers skip HyperSlab items.
+either of its readers, "XDMF Reader" (libXdmf 2) and "Xdmf3 Reader".
+
+Each frame is addressed as raw bytes of the HDF5 file (Format="Binary" with
+the Seek of the frame's chunk) rather than as a HyperSlab of the dataset:
+ParaView's Xdmf3 readers skip HyperSlab items, and its XDMF Reader does not
+know Xdmf3's own hyperslab syntax. This holds for the stages' layout (one
+unfiltered chunk a frame, or a contiguous dataset) and is refused otherwise.
 
     xdmf.py run.h5 run.xdmf
 """
@@ -18,57 +24,101 @@ from xml.sax.saxutils import quoteattr
 sys.path.insert(0, os.path.dirname(__file__))
 import h5run  # noqa: E402
 
-
-def _ntype(ds):
-    k = ds.dtype.kind
-    return ("Float" if k == "f" else "Int"), ds.dtype.itemsize
+ENDIAN = {"<": "Little", ">": "Big", "|": "Native", "=": "Native"}
 
 
-def _slab(fname, path, ds, i, ind):
-    F, N, C = ds.shape
-    nt, prec = _ntype(ds)
-    return (
-        f'{ind}<DataItem ItemType="HyperSlab" Dimensions="{N} {C}" Type="HyperSlab">\n'
-        f'{ind}  <DataItem Dimensions="3 3" Format="XML">{i} 0 0 1 1 1 1 {N} {C}</DataItem>\n'
-        f'{ind}  <DataItem Dimensions="{F} {N} {C}" NumberType="{nt}" Precision="{prec}" Format="HDF">'
-        f"{fname}:{path}</DataItem>\n"
-        f"{ind}</DataItem>\n"
+def _seek(ds, i):
+    """The byte offset of frame i of ds (frames x N x C) in its file."""
+    if ds.chunks is None:
+        at = ds.id.get_offset()
+        if at is not None:
+            return at + i * ds[0].nbytes
+    elif ds.chunks == (1,) + ds.shape[1:] and not ds.compression and ds.id.get_create_plist().get_nfilters() == 0:
+        return ds.id.get_chunk_info_by_coord((i,) + (0,) * (ds.ndim - 1)).byte_offset
+    raise ValueError(
+        f"{ds.file.filename}: {ds.name}: frame {i} is not one unfiltered run of bytes; "
+        "expected the stages' layout (one chunk a frame, or contiguous, no filters)"
     )
+
+
+def _frame(fname, ds, i, ind):
+    _, N, C = ds.shape
+    kind = "Float" if ds.dtype.kind == "f" else "Int"
+    return (
+        f'{ind}<DataItem Dimensions="{N} {C}" NumberType="{kind}" Precision="{ds.dtype.itemsize}" '
+        f'Format="Binary" Endian="{ENDIAN[ds.dtype.str[0]]}" Seek="{_seek(ds, i)}">{fname}</DataItem>'
+    )
+
+
+def _include(at):
+    # Elements written once at the Domain's head (element at+1 of it), included whole where used:
+    # the Xdmf3 readers drop an included DataItem but take an included Topology or Attribute.
+    return f'<xi:include xpointer="element(/1/1/{at + 1})"/>'
+
+
+def _grid(name, fname, ds, i, shared, ind, attributes=(), included=()):
+    out = [f"{ind}<Grid Name={quoteattr(name)} GridType=\"Uniform\">", ind + "  " + _include(shared[ds.shape[1]])]
+    out += [f'{ind}  <Geometry GeometryType="XYZ">', _frame(fname, ds, i, ind + "    "), f"{ind}  </Geometry>"]
+    for a, values in attributes:
+        out.append(f'{ind}  <Attribute Name="{a}" AttributeType="Vector" Center="Node">')
+        out += [_frame(fname, values, i, ind + "    "), f"{ind}  </Attribute>"]
+    out += [ind + "  " + _include(shared[key]) for key in included]
+    return out + [f"{ind}</Grid>"]
+
+
+def _head(n_points, walls, sc):
+    """The shared elements: a Topology of one vertex cell a point (both readers then draw the points)
+    for each point count, and the walls' velocity (+U on the top wall, -U on the bottom one): ParaView
+    colours no block of a collection by an array one block lacks."""
+    out, at = [], {}
+    for n in sorted(set(n_points)):
+        at[n] = len(at)
+        ids = " ".join(map(str, range(n)))
+        out += [
+            f'    <Topology TopologyType="Polyvertex" NumberOfElements="{n}" NodesPerElement="1">',
+            f'      <DataItem Dimensions="{n}" NumberType="Int" Format="XML">{ids}</DataItem>',
+            "    </Topology>",
+        ]
+    if walls is not None and h5run.is_couette(sc):
+        at["walls velocity"] = len(at)
+        U, Lz = sc["geometry"]["walls"]["speed"], sc["geometry"]["box"][2]
+        v = " ".join(f"{U if z > 0.5 * Lz else -U:.17g} 0 0" for z in walls[-1][:, 2])
+        out += [
+            '    <Attribute Name="velocity" AttributeType="Vector" Center="Node">',
+            f'      <DataItem Dimensions="{walls.shape[1]} 3" NumberType="Float" Precision="8" Format="XML">',
+            f"        {v}",
+            "      </DataItem>",
+            "    </Attribute>",
+        ]
+    return out, at
 
 
 def sidecar(src, dst):
     f = h5run.open_h5(src)
     fname = os.path.relpath(os.path.abspath(src), os.path.dirname(os.path.abspath(dst)))
     times, pos = h5run.frames(f, "position")
-    N = pos.shape[1]
-    out = ['<?xml version="1.0" ?>', '<Xdmf Version="3.0">', "  <Domain>"]
-    out.append('    <Grid Name="grains" GridType="Collection" CollectionType="Temporal">')
-    for i, t in enumerate(times):
-        ind = "        "
-        out.append(f'      <Grid Name={quoteattr(f"frame {i}")} GridType="Uniform">')
-        out.append(f'        <Time Value="{float(t):.9g}"/>')
-        out.append(f'        <Topology TopologyType="Polyvertex" NumberOfElements="{N}"/>')
-        out.append('        <Geometry GeometryType="XYZ">')
-        out.append(_slab(fname, h5run.element("position") + "/value", pos, i, ind + "  ").rstrip("\n"))
-        out.append("        </Geometry>")
-        for name in ("velocity", "image"):
-            p = h5run.element(name) + "/value"
-            if p in f and f[p].shape[0] == pos.shape[0]:
-                out.append(f'        <Attribute Name="{name}" AttributeType="Vector" Center="Node">')
-                out.append(_slab(fname, p, f[p], i, ind + "  ").rstrip("\n"))
-                out.append("        </Attribute>")
-        out.append("      </Grid>")
-    out.append("    </Grid>")
     wp = h5run.element("position", "walls") + "/value"
-    if wp in f:
-        w = f[wp]
-        out.append('    <Grid Name="walls" GridType="Uniform">')
-        out.append(f'      <Topology TopologyType="Polyvertex" NumberOfElements="{w.shape[1]}"/>')
-        out.append('      <Geometry GeometryType="XYZ">')
-        out.append(_slab(fname, wp, w, w.shape[0] - 1, "        ").rstrip("\n"))
-        out.append("      </Geometry>")
-        out.append("    </Grid>")
-    out += ["  </Domain>", "</Xdmf>", ""]
+    walls = f[wp] if wp in f else None
+    attributes = []
+    for name in ("velocity", "image"):
+        p = h5run.element(name) + "/value"
+        if p in f and f[p].shape[0] == pos.shape[0]:
+            attributes.append((name, f[p]))
+    head, shared = _head([pos.shape[1]] + ([walls.shape[1]] if walls is not None else []), walls, h5run.scene(f))
+    out = ['<?xml version="1.0" ?>', '<Xdmf Version="3.0" xmlns:xi="http://www.w3.org/2001/XInclude">', "  <Domain>"]
+    out += head
+    # Each frame a spatial collection of grains and walls: the Xdmf3 readers take only the
+    # Domain's temporal grid, so the walls (their last recorded frame) go into every frame.
+    out.append('    <Grid Name="run" GridType="Collection" CollectionType="Temporal">')
+    for i, t in enumerate(times):
+        out.append(f'      <Grid Name={quoteattr(f"frame {i}")} GridType="Collection" CollectionType="Spatial">')
+        out.append(f'        <Time Value="{float(t):.9g}"/>')
+        out += _grid("grains", fname, pos, i, shared, "        ", attributes)
+        if walls is not None:
+            extra = ["walls velocity"] if "walls velocity" in shared else []
+            out += _grid("walls", fname, walls, walls.shape[0] - 1, shared, "        ", included=extra)
+        out.append("      </Grid>")
+    out += ["    </Grid>", "  </Domain>", "</Xdmf>", ""]
     with open(dst, "w") as g:
         g.write("\n".join(out))
     return len(times)
