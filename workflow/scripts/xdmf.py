@@ -2,10 +2,12 @@
 """Write an XDMF 3 sidecar for the snapshots of an init.h5 or run.h5 (ParaView opens it).
 
 The sidecar points into the HDF5 file by its relative name (keep the two
-side by side): a temporal collection with one polyvertex grid per snapshot,
-its positions, velocities and periodic images as attributes, and the wall
-hemispheres as a second grid when the file has them. ParaView reads it with
-either of its readers, "XDMF Reader" (libXdmf 2) and "Xdmf3 Reader".
+side by side): a temporal collection of the snapshots, each a spatial
+collection of the grains (positions; velocities and periodic images as
+attributes) and, when the file has them, the wall hemispheres (their last
+recorded frame, with the walls' velocity), one vertex cell a point. ParaView
+reads it with either of its readers, "XDMF Reader" (libXdmf 2) and "Xdmf3
+Reader".
 
 Each frame is addressed as raw bytes of the HDF5 file (Format="Binary" with
 the Seek of the frame's chunk) rather than as a HyperSlab of the dataset:
@@ -24,7 +26,7 @@ from xml.sax.saxutils import quoteattr
 sys.path.insert(0, os.path.dirname(__file__))
 import h5run  # noqa: E402
 
-ENDIAN = {"<": "Little", ">": "Big", "|": "Native", "=": "Native"}
+ENDIAN = {"<": "Little", ">": "Big", "|": "Native"}  # numpy dtype.str's first character
 
 
 def _seek(ds, i):
@@ -32,8 +34,8 @@ def _seek(ds, i):
     if ds.chunks is None:
         at = ds.id.get_offset()
         if at is not None:
-            return at + i * ds[0].nbytes
-    elif ds.chunks == (1,) + ds.shape[1:] and not ds.compression and ds.id.get_create_plist().get_nfilters() == 0:
+            return at + i * ds.dtype.itemsize * ds.shape[1] * ds.shape[2]
+    elif ds.chunks == (1,) + ds.shape[1:] and ds.id.get_create_plist().get_nfilters() == 0:
         return ds.id.get_chunk_info_by_coord((i,) + (0,) * (ds.ndim - 1)).byte_offset
     raise ValueError(
         f"{ds.file.filename}: {ds.name}: frame {i} is not one unfiltered run of bytes; "
@@ -129,7 +131,11 @@ def main():
     ap.add_argument("src")
     ap.add_argument("dst")
     a = ap.parse_args()
-    n = sidecar(a.src, a.dst)
+    try:
+        n = sidecar(a.src, a.dst)
+    except ValueError as e:  # a layout the sidecar cannot address: one line, exit 2
+        print(f"xdmf: {e}", file=sys.stderr)
+        sys.exit(2)
     print(f"xdmf: {n} frames of {a.src} -> {a.dst}", file=sys.stderr)
 
 
