@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     Rdf rdf(radius, r_star_max, bins);
     Positions x;
     for (long k : use) {
-      x = frames.read(k);
+      x = frames.read_in(k, box);
       // A slab of no thickness (every centre at one height, or one grain) has no g(r).
       if (box.periodic[2] ? x.rows() < 2 : !(x.col(2).maxCoeff() > x.col(2).minCoeff()))
         throw InputError(args.in + ": " + layout::snapshots + "/value: frame " + std::to_string(k) + ": " +

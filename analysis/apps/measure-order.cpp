@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       throw InputError(scene.file + ": /analysis/order/window: no snapshot of " + args.in +
                        " inside it; expected a window holding one of run.snapshots");
     OrderAccumulator order(analyse, scene);
-    for (long k : use) order.add(snaps.time()[static_cast<std::size_t>(k)], snaps.read(k), box);
+    for (long k : use) order.add(snaps.time()[static_cast<std::size_t>(k)], snaps.read_in(k, box), box);
 
     // Displacements from the trajectory: classes at each origin from its own frame.
     const MsdSummary msd = measure_msd(in, analyse, scene, box, lo, hi, cfg["msd_origins"].get<int>());

@@ -58,6 +58,17 @@ Positions H5mdFrames::read(long frame) const {
   return x;
 }
 
+Positions H5mdFrames::read_in(long frame, const Box& cell) const {
+  Positions x = read(frame);
+  for (long i = 0; i < x.rows(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(x(i, k) - 0.5 * cell.length[k]) <= 1.5 * cell.length[k]))
+        throw InputError(file_.path() + ": " + value_ + ": frame " + std::to_string(frame) + ": grain " +
+                         std::to_string(i) + " at " + shown(x(i, k)) + " along " + "xyz"[k] +
+                         "; expected a centre in the cell (0 to " + shown(cell.length[k]) + ")");
+  return x;
+}
+
 Eigen::VectorXd H5mdFrames::read_component(long frame, int component) const {
   Eigen::VectorXd v(particles_);
   read_block(frame, component, v.data());

@@ -2,7 +2,8 @@
 // with NaN results and exit 0: an empty analysis.order.l, neighbours at or
 // above the grain count, a huge cutoff_star, a tiny r_star_max, too few g(r)
 // bins, a reversed fit band, measure-gr on grains all at one height,
-// --config naming a folder, integer positions with a capped r_star_max. Each is refused with exit 2 and one line naming
+// --config naming a folder, integer positions with a capped r_star_max, a
+// centre far outside the cell. Each is refused with exit 2 and one line naming
 // the key, and nothing is left in the output folder.
 #include <gtest/gtest.h>
 
@@ -100,6 +101,21 @@ TEST_F(AnalysisSettings, HdfFuzzerCase1312IntegerPositionsWithACappedRStarMax) {
   reseal(ints, "/parameters");
   const std::string config = write_scene(dir_, with(good_scene(), "/analysis/gr/r_star_max", 50), "capped.json").string();
   expect_refused("measure-gr", "int64-capped", config, ints, "/particles/grains/position/value");
+}
+
+// hdf5-fuzzer case 8123 (seed 2): a snapshot coordinate -1e300, resealed, made measure-order hang.
+TEST_F(AnalysisSettings, HdfFuzzerCase8123ACentreFarOutsideTheCell) {
+  const fs::path far = dir_ / "far.run.h5";
+  fs::copy_file(dir_ / "run.h5", far);
+  h5_edit(far, [](hid_t f) {
+    std::vector<hsize_t> dims;
+    auto r = h5_values<double>(f, "/particles/grains/position/value", &dims);
+    r.back() = -1e300;  // the last snapshot, inside every window
+    h5_replace(f, "/particles/grains/position/value", r, dims);
+  });
+  reseal(far, "/parameters");
+  for (const std::string stage : {"measure-order", "measure-gr"})
+    expect_refused(stage, "far-" + stage, (dir_ / "scene.json").string(), far, "/particles/grains/position/value");
 }
 
 // Last (one process runs them in order): the count, as a row of docs/STABILITY.md.

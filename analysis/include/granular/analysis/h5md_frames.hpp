@@ -29,6 +29,10 @@ class H5mdFrames {
 
   // One frame, N x 3, converted to double whatever the stored type.
   Positions read(long frame) const;
+  // One frame of wrapped centres (the snapshots), refused (InputError) if any lies more than a cell
+  // length outside `cell`: a resealed edit can put one anywhere, and a centre 1e300 away once
+  // made measure-order hang.
+  Positions read_in(long frame, const Box& cell) const;
   // One component (0, 1, 2) of one frame.
   Eigen::VectorXd read_component(long frame, int component) const;
 
