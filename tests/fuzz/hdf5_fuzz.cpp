@@ -4,8 +4,9 @@
 // API (other shapes, types, NaN, infinities, huge values, removal), with or
 // without a fresh checksum. Every outcome must be exit 0 with the result of
 // the untouched input (for an edit hidden by a fresh checksum: any result),
-// or exit 2 with one line, the refusal (one_refusal); never a signal, a timeout, exit 1; the input
-// byte-identical afterwards and nothing left beside the output.
+// or exit 2 with one line, the refusal, last (one_refusal); never a signal,
+// a timeout, exit 1; the input byte-identical afterwards and nothing left
+// beside the output.
 //
 //   hdf5-fuzzer [--cases N] [--seed S] [--keep]     (GRANULAR_FUZZ_CASES=N also sets N)
 //
