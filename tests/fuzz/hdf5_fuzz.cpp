@@ -169,7 +169,8 @@ class Campaign {
     }
     const fs::path rows = fs::path(GRANULAR_BIN_DIR) / ".." / "stability-rows";
     fs::create_directories(rows);
-    std::ofstream(rows / "hdf5-fuzzer.md")
+    // A file a campaign (cases, seed), so that campaigns run side by side each leave their row.
+    std::ofstream(rows / ("hdf5-fuzzer-" + std::to_string(cases) + "-seed" + std::to_string(seed) + ".md"))
         << "| hostile: HDF5 inputs fuzzed (init.h5, run.h5, checkpoint; " << cases << " cases, seed " << seed
         << ") | - | - | - | - | " << (findings ? "**FAILED**: " + std::to_string(findings) + " findings; " : "")
         << summary << "; inputs byte-identical, nothing left behind | `hdf5-fuzzer` |\n";
