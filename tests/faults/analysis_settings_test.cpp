@@ -28,6 +28,16 @@ class AnalysisSettings : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
+  // A copy of run.h5 that `edit` changes and that is resealed: the checks behind the checksum.
+  template <class Edit>
+  static fs::path resealed_copy(const std::string& name, Edit edit) {
+    const fs::path copy = dir_ / name;
+    fs::copy_file(dir_ / "run.h5", copy);
+    h5_edit(copy, edit);
+    reseal(copy, "/parameters");
+    return copy;
+  }
+
   static void expect_refused(const std::string& stage, const std::string& name, const std::string& config,
                              const fs::path& in, const std::string& key) {
     ++tried_;
@@ -73,15 +83,12 @@ TEST_F(AnalysisSettings, SettingsThatGaveNaN) {
 
 TEST_F(AnalysisSettings, DegeneratePositionsAndAFolderForAConfig) {
   // Every grain centre at one height in every snapshot (resealed: the check behind the checksum).
-  const fs::path flat = dir_ / "flat.run.h5";
-  fs::copy_file(dir_ / "run.h5", flat);
-  h5_edit(flat, [](hid_t f) {
+  const fs::path flat = resealed_copy("flat.run.h5", [](hid_t f) {
     std::vector<hsize_t> dims;
     auto r = h5_values<double>(f, "/particles/grains/position/value", &dims);
     for (std::size_t k = 2; k < r.size(); k += 3) r[k] = 0.25;
     h5_replace(f, "/particles/grains/position/value", r, dims);
   });
-  reseal(flat, "/parameters");
   expect_refused("measure-gr", "flat", (dir_ / "scene.json").string(), flat, "/particles/grains/position/value");
   fs::create_directories(dir_ / "a-folder.json");
   for (const std::string stage : {"measure-gr", "measure-order", "spectra"})
@@ -91,29 +98,23 @@ TEST_F(AnalysisSettings, DegeneratePositionsAndAFolderForAConfig) {
 // hdf5-fuzzer case 1312 (seed 1): positions rewritten as int64 and resealed, with an r_star_max past
 // half the periodic side. The note that it was capped once came ahead of the refusal, a second line.
 TEST_F(AnalysisSettings, HdfFuzzerCase1312IntegerPositionsWithACappedRStarMax) {
-  const fs::path ints = dir_ / "int64.run.h5";
-  fs::copy_file(dir_ / "run.h5", ints);
-  h5_edit(ints, [](hid_t f) {
+  const fs::path ints = resealed_copy("int64.run.h5", [](hid_t f) {
     std::vector<hsize_t> dims;
     const auto r = h5_values<double>(f, "/particles/grains/position/value", &dims);
     h5_replace(f, "/particles/grains/position/value", std::vector<std::int64_t>(r.begin(), r.end()), dims);
   });
-  reseal(ints, "/parameters");
   const std::string config = write_scene(dir_, with(good_scene(), "/analysis/gr/r_star_max", 50), "capped.json").string();
   expect_refused("measure-gr", "int64-capped", config, ints, "/particles/grains/position/value");
 }
 
 // hdf5-fuzzer case 8123 (seed 2): a snapshot coordinate -1e300, resealed, made measure-order hang.
 TEST_F(AnalysisSettings, HdfFuzzerCase8123ACentreFarOutsideTheCell) {
-  const fs::path far = dir_ / "far.run.h5";
-  fs::copy_file(dir_ / "run.h5", far);
-  h5_edit(far, [](hid_t f) {
+  const fs::path far = resealed_copy("far.run.h5", [](hid_t f) {
     std::vector<hsize_t> dims;
     auto r = h5_values<double>(f, "/particles/grains/position/value", &dims);
     r.back() = -1e300;  // the last snapshot, inside every window
     h5_replace(f, "/particles/grains/position/value", r, dims);
   });
-  reseal(far, "/parameters");
   for (const std::string stage : {"measure-order", "measure-gr"})
     expect_refused(stage, "far-" + stage, (dir_ / "scene.json").string(), far, "/particles/grains/position/value");
 }
