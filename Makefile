@@ -55,10 +55,16 @@ paper: build
 	$(SNAKEMAKE) --cores $(JOBS) --config profile=paper
 	@echo "report: $(CURDIR)/results/paper/report.html"
 
-# docs/FIDELITY.md's generated part, from the paper profile's fidelity study
-# (snakemake --cores 2 fidelity --config profile=paper).
+# docs/FIDELITY.md's generated parts from what results/ holds: the paper profile's
+# fidelity study (snakemake --cores 2 fidelity --config profile=paper), the ci and
+# paper calibrations, and the claims as stated and calibrated (the paper's report,
+# else the ci one's).
+CALIBRATIONS = $(wildcard results/ci/calibration.json results/paper/calibration.json)
+CALIBRATED = $(firstword $(wildcard results/paper/calibrated.md results/ci/calibrated.md))
 fidelity-doc:
-	$(PYTHON) workflow/scripts/fidelity_doc.py results/paper/fidelity docs/FIDELITY.md
+	$(PYTHON) workflow/scripts/fidelity_doc.py docs/FIDELITY.md \
+		$(if $(wildcard results/paper/fidelity/fidelity.json),--study results/paper/fidelity) \
+		$(if $(CALIBRATIONS),--calibrations $(CALIBRATIONS)) $(if $(CALIBRATED),--calibrated $(CALIBRATED))
 
 # The reduced profile, as the tests run it.
 ci: build

@@ -43,6 +43,8 @@ runs:
 seeds:
   ci: [2, 3]
   paper: {A: [2, 3]}
+  ci-calibrated: [2, 3]
+  paper-calibrated: [2, 3]  # every calibrated run has three seeds (the states are looser, the runs cheaper)
 
 # Viewer sidecars built by default beside every run.h5 (XDMF for ParaView).
 # GSD exports (OVITO) are built on request: results/<profile>/<run>/run.gsd
@@ -51,6 +53,47 @@ xdmf: true
 # Threads a stage may use (the programs are single-threaded; this is what the
 # scheduler reserves per job).
 threads: 1
+
+# The paper where its numbers hold (docs/FIDELITY.md, workflow/rules/calibration.smk):
+# each run under `fit`, between its walls at the profile's size, over its scan of
+# solid fractions with every seed, for `t_star` with the first `transient` left
+# out (a steady mean: the ci runs themselves are far too short); the claim of
+# claims.yaml it is fitted to gives the number and the tolerance. Runs under
+# `follow` take the phi of the run named (the same stated solid fraction, the
+# nearest grains). Each profile here gets a calibrated twin,
+# <profile>-calibrated: its scenes, generated under results/, are the base's
+# with the calibrated phi; the base profile's report judges both.
+calibration:
+  ci:
+    t_star: 20
+    transient: 8
+    seeds: [1, 2, 3]
+    fit:
+      # Run A's number belongs to its first collisions (5e7 in the paper): it keeps its
+      # own length; random close packing (0.645 of the free volume) ends its scan at 0.605.
+      A: {claim: mft_A, solid_fraction: [0.6, 0.605], length: own, nearest: true}
+      B: {claim: meanP_B, solid_fraction: [0.36, 0.37, 0.38, 0.39], check: [mean_free_time]}
+      E:
+        claim: meanP_E
+        solid_fraction: [0.45, 0.46, 0.47, 0.48]
+        order: true
+        check: [crystalline_fraction, crystal_z_min, crystal_z_max]
+      F: {claim: meanP_F, solid_fraction: [0.55, 0.56, 0.565, 0.57]}
+    follow: {C: B, D: B, G: E}
+  paper:
+    t_star: 20
+    transient: 8
+    seeds: [1, 2, 3]
+    fit:
+      A: {claim: mft_A, solid_fraction: [0.59, 0.6, 0.605], length: own, nearest: true}
+      B: {claim: meanP_B, solid_fraction: [0.35, 0.36, 0.37, 0.38, 0.39, 0.4], check: [mean_free_time]}
+      E:
+        claim: meanP_E
+        solid_fraction: [0.46, 0.47, 0.48, 0.49, 0.5, 0.51]
+        order: true
+        check: [crystalline_fraction, crystal_z_min, crystal_z_max]
+      F: {claim: meanP_F, solid_fraction: [0.55, 0.56, 0.565, 0.57, 0.575]}
+    follow: {C: B, D: B, G: E}
 
 # Why our stresses differ from the paper's (docs/FIDELITY.md): `snakemake
 # --cores 2 fidelity --config profile=paper`. theory: smooth spheres in

@@ -59,7 +59,8 @@ def test_report_has_every_claim_and_embeds_figures(ci_run):
     config = yaml.safe_load(open(os.path.join(ROOT, "config", "config.yaml")))
     tradeoff = config["tradeoff"]["ci"]["runs"]
     fidelity = 3 if "ci" in config.get("fidelity", {}) else 0  # fidelity_theory, _scan, _collisions
-    assert html.count('src="data:image/png;base64,') == len(FIGURES) + len(tradeoff) + fidelity
+    twin = len(FIGURES) if "ci" in config.get("calibration", {}) else 0  # each beside its calibrated twin
+    assert html.count('src="data:image/png;base64,') == len(FIGURES) + twin + len(tradeoff) + fidelity
     assert 'id="why"' in html  # why our numbers differ, above the claims
     assert not re.search(r'src="(?!data:)', html)
     for section in ("Cost of each run", "Scene parameters", "Provenance", "W_l-hat"):
@@ -88,14 +89,15 @@ def test_editing_one_scene_reruns_only_that_run(ci_run):
         assert jobs, p.stdout[-3000:]
         per_run = [(r, o) for r, o in jobs
                    if r not in ("all", "figure", "report", "fidelity_collect", "fidelity_figures")]
-        assert {r for r, _ in per_run} >= {"initialise", "shear", "measure_gr", "spectra"}
-        # Run C's own jobs, its other seeds' and the fidelity study's runs derived from it.
-        own = re.compile(r"/ci/(C/|C~s\d+/|seeds/C~s\d+\.json|fidelity/(le|couette|reading)-C-)")
+        assert {r for r, _ in per_run} >= {"initialise", "shear", "measure_gr", "spectra", "calibrated_scene"}
+        # Run C's own jobs, its other seeds', the fidelity study's runs derived from it, and its calibrated twin's.
+        own = re.compile(r"/ci(-calibrated)?/(C/|C~s\d+/|seeds/C~s\d+\.json|scenes/C\.json|"
+                         r"fidelity/(le|couette|reading)-C-)")
         for rule, outs in per_run:
             for o in outs:
                 assert own.search(o), f"{rule} -> {o} is not run C's"
         figs = {os.path.basename(o).split(".")[0] for r, outs in jobs if r == "figure" for o in outs}
-        assert figs == {"fig04", "fig05", "fig07"}, figs
+        assert figs == {"fig04", "fig05", "fig07"}, figs  # in both profiles
     finally:
         scene.write_text(text)
         os.utime(scene, ns=(st.st_atime_ns, st.st_mtime_ns))

@@ -1,6 +1,7 @@
 # Shared helpers: configuration checks, paths, which run feeds which figure.
 
 import json
+import shlex
 
 PY = sys.executable  # the interpreter running snakemake (Debian: /usr/bin/python3)
 SCRIPTS = os.path.join(ROOT, "workflow", "scripts")
@@ -11,6 +12,7 @@ PROFILES = config["profiles"]
 RUNS = config["runs"]
 PROFILE = config["profile"]
 STAGES = ("gr", "order", "spectra")
+STUDIES = {}  # study -> profile -> point -> scene (study.smk)
 
 
 class ConfigError(ValueError):
@@ -19,6 +21,34 @@ class ConfigError(ValueError):
 
 def _config_error(msg):
     raise ConfigError("config/config.yaml: " + msg)
+
+
+# A calibrated twin, <profile>-calibrated, of every profile with a calibration
+# (calibration.smk): the same runs, each scene its base's with the solid fraction
+# of results/<profile>/calibration.json, generated under results/<twin>/scenes.
+TWIN_SUFFIX = "-calibrated"
+for _p in config.get("calibration", {}):
+    if _p not in PROFILES:
+        _config_error(f"calibration.{_p}: not one of the profiles defined under 'profiles'")
+    if _p + TWIN_SUFFIX in PROFILES:
+        _config_error(f"profiles.{_p}{TWIN_SUFFIX}: the calibrated twin of '{_p}' is generated, not configured")
+    PROFILES[_p + TWIN_SUFFIX] = {
+        "scenes": f"{RES}/{_p}{TWIN_SUFFIX}/scenes",
+        "twin_of": _p,
+        "description": f"the {_p} profile's runs, each at the solid fraction at which it gives the paper's number "
+        f"(results/{_p}/calibration.json).",
+    }
+
+
+def base_profile(profile):
+    """The profile a twin is calibrated from; a profile that is no twin is its own."""
+    return PROFILES[profile].get("twin_of", profile)
+
+
+def twin_profile(profile):
+    """The calibrated twin of a profile, or None."""
+    t = profile + TWIN_SUFFIX
+    return t if PROFILES.get(t, {}).get("twin_of") == profile else None
 
 
 if PROFILE not in PROFILES:
@@ -65,7 +95,7 @@ def _check_scenes(profile):
             raise ConfigError(f"{path}: /name is '{scene.get('name')}', expected '{run}' (the file's run)")
 
 
-_check_scenes(PROFILE)
+_check_scenes(base_profile(PROFILE))  # a twin's scenes are made from its base's
 
 
 # A run with another seed is <run>~s<seed> (config `seeds`): its scene is the

@@ -2,7 +2,8 @@
 # `snakemake --cores 2 fidelity --config profile=paper`.
 #
 # The runs of fidelity.<profile> (config.yaml), for every profile whose scenes
-# are at hand, are derived when the workflow is parsed (fidelity_points.py): Lees-Edwards shear against kinetic theory,
+# are at hand, are derived when the workflow is parsed (fidelity_points.py) and
+# run by study.smk's rules: Lees-Edwards shear against kinetic theory,
 # the paper's collision laws in Lees-Edwards and between walls over a scan of
 # solid fractions, and the paper's runs under the readings of what it left open:
 #
@@ -28,6 +29,7 @@ for _profile, _spec in config.get("fidelity", {}).items():
         FIDELITY[_profile] = fpts.points(_spec, _bases)
     except fpts.FidelityError as e:
         raise ConfigError(str(e))
+STUDIES["fidelity"] = FIDELITY
 
 FIDELITY_FIGURES = tuple(fidelity_report.CAPTIONS)
 
@@ -43,17 +45,8 @@ def fidelity_targets(profile):
     return [f"{_fdir(profile)}/fidelity.json", f"{_fdir(profile)}/fidelity.md"] + figs
 
 
-def _is_couette(profile, point):
-    return FIDELITY[profile][point]["geometry"]["kind"] == "couette"
-
-
-wildcard_constraints:
-    point="[A-Za-z0-9_.+-]+",
-
-
 localrules:
     fidelity,
-    fidelity_scene,
     fidelity_collect,
     fidelity_figures,
 
@@ -61,84 +54,6 @@ localrules:
 rule fidelity:
     input:
         fidelity_targets(PROFILE),
-
-
-def _base_scene(wildcards):
-    """The profile's scene a point derives from (theory points derive from none)."""
-    family, rest = wildcards.point.split("-", 1)
-    run = rest.split("-", 1)[0]
-    return [scene_file(wildcards.profile, run)] if family != "theory" else []
-
-
-# The derived scene is a parameter too: a changed config or base scene reruns the point.
-rule fidelity_scene:
-    input:
-        _base_scene,
-    output:
-        f"{RES}/{{profile}}/fidelity/{{point}}/scene.json",
-    params:
-        scene=lambda wc: json.dumps(FIDELITY[wc.profile][wc.point], sort_keys=True),
-    run:
-        with open(output[0], "w") as f:
-            json.dump(FIDELITY[wildcards.profile][wildcards.point], f, indent=1)
-
-
-rule fidelity_initialise:
-    input:
-        scene=f"{RES}/{{profile}}/fidelity/{{point}}/scene.json",
-    output:
-        f"{RES}/{{profile}}/fidelity/{{point}}/init.h5",
-    log:
-        f"{RES}/{{profile}}/fidelity/{{point}}/initialise.log",
-    params:
-        prog=prog("initialise"),
-    shell:
-        "{params.prog} --config {input.scene} --out {output} > {log} 2>&1"
-
-
-rule fidelity_shear:
-    input:
-        scene=f"{RES}/{{profile}}/fidelity/{{point}}/scene.json",
-        init=f"{RES}/{{profile}}/fidelity/{{point}}/init.h5",
-    output:
-        f"{RES}/{{profile}}/fidelity/{{point}}/run.h5",
-    log:
-        f"{RES}/{{profile}}/fidelity/{{point}}/shear.log",
-    params:
-        prog=prog("shear"),
-    shell:
-        SHEAR_SHELL
-
-
-rule fidelity_order:
-    input:
-        scene=f"{RES}/{{profile}}/fidelity/{{point}}/scene.json",
-        run=f"{RES}/{{profile}}/fidelity/{{point}}/run.h5",
-    output:
-        f"{RES}/{{profile}}/fidelity/{{point}}/order.h5",
-    log:
-        f"{RES}/{{profile}}/fidelity/{{point}}/order.log",
-    params:
-        prog=prog("measure-order"),
-    shell:
-        "{params.prog} --config {input.scene} --in {input.run} --out {output} > {log} 2>&1"
-
-
-def _summary_inputs(wildcards):
-    d = f"{_fdir(wildcards.profile)}/{wildcards.point}"
-    out = [f"{d}/run.h5"]
-    if _is_couette(wildcards.profile, wildcards.point):
-        out.append(f"{d}/order.h5")
-    return out
-
-
-rule fidelity_summary:
-    input:
-        _summary_inputs,
-    output:
-        f"{RES}/{{profile}}/fidelity/{{point}}/summary.json",
-    shell:
-        f"{PY} {SCRIPTS}/fidelity_summary.py {{input}} {{output}}"
 
 
 rule fidelity_collect:

@@ -1,7 +1,22 @@
 # The report: every figure embedded, the paper's numbers beside ours, run costs, provenance.
 # report.py gathers the data, claims.py judges the claims, page.py renders the page.
 
-import shlex
+
+def twin_inputs(profile):
+    """A profile with a calibrated twin: the twin's figures and data, and the calibration."""
+    t = twin_profile(profile)
+    if t is None:
+        return []
+    return all_figures(t) + analysis_outputs(t) + benchmark_files(t) + [calibration_json(profile)]
+
+
+def twin_flags(profile):
+    t = twin_profile(profile)
+    if t is None:
+        return ""
+    seeds = all_extra_seeds(t)
+    return (f"--twin {RES}/{t} --calibration {calibration_json(profile)}"
+            + (" --twin-seeds " + " ".join(map(str, seeds)) if seeds else ""))
 
 
 rule report:
@@ -19,8 +34,10 @@ rule report:
         tradeoff_script=f"{SCRIPTS}/tradeoff_report.py",
         fidelity=lambda wc: fidelity_targets(wc.profile),
         fidelity_script=f"{SCRIPTS}/fidelity_report.py",
+        twin=lambda wc: twin_inputs(wc.profile),
     output:
-        f"{RES}/{{profile}}/report.html",
+        html=f"{RES}/{{profile}}/report.html",
+        markdown=f"{RES}/{{profile}}/calibrated.md",
     log:
         f"{RES}/{{profile}}/logs/report.log",
     params:
@@ -33,7 +50,8 @@ rule report:
         fidelity=lambda wc: f"--fidelity {RES}/{wc.profile}/fidelity" if fidelity_targets(wc.profile) else "",
         seeds=lambda wc: ("--seeds " + " ".join(map(str, all_extra_seeds(wc.profile)))
                           if all_extra_seeds(wc.profile) else ""),
+        twin=lambda wc: twin_flags(wc.profile),
     shell:
         "MPLBACKEND=Agg {PY} {input.script} --profile {wildcards.profile} --description {params.description} "
         "--root {params.root} "
-        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} {params.tradeoff} {params.fidelity} {params.seeds} --out {output} > {log} 2>&1"
+        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} {params.tradeoff} {params.fidelity} {params.seeds} {params.twin} --out {output.html} --markdown {output.markdown} > {log} 2>&1"

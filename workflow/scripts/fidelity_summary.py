@@ -24,10 +24,16 @@ def _mean(x):
     return {"mean": float(x.mean()), "error": h5run.block_error(x)}
 
 
+def _transient(sc):
+    """The scene's transient (t*): free times and averages start after it (true or absent: from the start)."""
+    free = sc["run"].get("free_times", True)
+    return float(free["t_star"]) if isinstance(free, dict) else 0.0
+
+
 def _start(f, sc):
     """Where the averages start: after the scene's transient, or, in a run its collision budget ended
     before 1.5 transients, over its second half."""
-    transient = float(sc["run"]["free_times"]["t_star"])
+    transient = _transient(sc)
     reached = _reached(f, sc)
     return transient if reached >= 1.5 * transient else 0.5 * reached
 
@@ -81,6 +87,10 @@ def couette(f, sc, out, order):
     if order is not None:
         c = h5run.crystalline_fraction(order)
         out["crystalline_fraction"] = float(np.mean(c))
+        for end in ("z_min", "z_max"):  # the largest crystal's extent, mean over the frames that have one
+            z = order[f"/order/frames/{end}"][()]
+            z = z[np.isfinite(z)]
+            out[f"crystal_{end}"] = float(z.mean()) if len(z) else None
 
 
 def summary(run_path, order_path=None):
@@ -102,13 +112,14 @@ def summary(run_path, order_path=None):
         "cpu_seconds": h5run.cpu_seconds(f),
     }
     out["collisions_per_cpu_second"] = out["collisions"] / max(out["cpu_seconds"], 1e-9)
-    if _reached(f, sc) > float(sc["run"]["free_times"]["t_star"]):
+    if _reached(f, sc) > _transient(sc):
         out["gamma_tau"] = gamma * h5run.mean_free_time(f)
         out["free_below_1ms"] = h5run.fraction_free_below(f, 1e-3)
     else:  # no free time recorded: the collision rate of the whole run
         out["gamma_tau"] = gamma / float(col["rate_per_grain"])
         out["free_below_1ms"] = None
         out["note"] = f"collision budget: ended at t* {_reached(f, sc):.3g}; averages over its second half"
+    out["mean_free_time"] = out["gamma_tau"] / gamma  # s
     rep = h5run.repeats(f)
     if rep is not None:
         # A burst of repeats taken as one long free time: the mean free time over the other free times.

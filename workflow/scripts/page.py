@@ -35,8 +35,21 @@ def fmt(v, digits=3):
     return f"{v:.{digits}g}"
 
 
+class Classed:
+    """A table cell with a class (its colour): Classed(text or Raw, "agrees")."""
+
+    def __init__(self, content, cls):
+        self.content, self.cls = content, cls
+
+
 def _cell(x):
     return x if isinstance(x, Raw) else esc(x)
+
+
+def _td(x):
+    if isinstance(x, Classed):
+        return f'<td class="{esc(x.cls)}">{_cell(x.content)}</td>'
+    return f"<td>{_cell(x)}</td>"
 
 
 def table(head, rows, attrs="", head_row=True):
@@ -45,7 +58,7 @@ def table(head, rows, attrs="", head_row=True):
     out = []
     for r in rows:
         tr_attrs, cells = r if isinstance(r, tuple) else ("", r)
-        out.append(f"<tr{tr_attrs}>" + "".join(f"<td>{_cell(c)}</td>" for c in cells) + "</tr>")
+        out.append(f"<tr{tr_attrs}>" + "".join(_td(c) for c in cells) + "</tr>")
     top = "".join(f"<th>{_cell(h)}</th>" for h in head)
     return f"<table{attrs}><tr>{top}</tr>{''.join(out)}</table>"
 
@@ -55,15 +68,26 @@ class Figure:
     name: str
     caption: str
     path: str  # a PNG; a figure whose file is missing is left out
+    twin_path: str = None  # the calibrated twin's PNG, drawn beside it
+
+
+def _img(path, alt):
+    with open(path, "rb") as fh:
+        b64 = base64.b64encode(fh.read()).decode()
+    return f'<img alt="{esc(alt)}" src="data:image/png;base64,{b64}">'
 
 
 def embed(f):
-    """<figure id=name> with the PNG inline (base64), "" where the file is missing."""
+    """<figure id=name> with the PNG inline (base64), "" where the file is missing; with a twin's PNG,
+    the two side by side, as stated on the left, calibrated on the right."""
     if not os.path.exists(f.path):
         return ""
-    with open(f.path, "rb") as fh:
-        b64 = base64.b64encode(fh.read()).decode()
-    return (f'<figure id="{esc(f.name)}"><img alt="{esc(f.name)}" src="data:image/png;base64,{b64}">'
+    if f.twin_path and os.path.exists(f.twin_path):
+        pair = (f'<div class="pair"><div><p class="side">as stated</p>{_img(f.path, f.name)}</div>'
+                f'<div><p class="side">calibrated</p>{_img(f.twin_path, f.name + " calibrated")}</div></div>')
+        return (f'<figure id="{esc(f.name)}">{pair}'
+                f"<figcaption><b>{esc(f.name)}</b>: {_cell(f.caption)}</figcaption></figure>")
+    return (f'<figure id="{esc(f.name)}">{_img(f.path, f.name)}'
             f"<figcaption><b>{esc(f.name)}</b>: {_cell(f.caption)}</figcaption></figure>")
 
 
@@ -80,6 +104,8 @@ td,th{border:1px solid #bbb;padding:3px 6px;text-align:left;vertical-align:top}
 th{background:#eee} figure{margin:1.5em 0} img{max-width:100%}
 figcaption{font-size:0.9em;color:#333} .agrees{background:#dfd} .differs{background:#fdd}
 .na{background:#eee} .qualitative{background:#ffd} .inconclusive{background:#fec} code{font-size:0.9em}
+.fitted{background:#e8e8ff} .pair{display:grid;grid-template-columns:1fr 1fr;gap:0.5em}
+.side{margin:0;font-size:0.85em;font-weight:bold}
 """
 
 VERDICTS = ("agrees", "differs", "inconclusive", "seed-dependent", "qualitative", "n/a")
@@ -126,6 +152,16 @@ class Provenance:
 
 
 @dataclass
+class Calibrated:
+    rows: list  # claims.across_seeds rows of the calibrated twin
+    calibration: dict  # calibration.json
+    fitted: list  # claim ids the calibration was fitted to: no evidence there
+
+
+FITTED = "fitted"
+
+
+@dataclass
 class Page:
     head: Head
     claims: list = field(default_factory=list)  # claims.across_seeds rows
@@ -136,10 +172,139 @@ class Page:
     tradeoff: "Tradeoff" = None  # tradeoff_report.study
     scenes: list = field(default_factory=list)  # (run, scene dict)
     provenance: list = field(default_factory=list)
+    calibrated: Calibrated = None
+    wl_twin: list = None  # the twin's W_l table
 
 
 def counts(rows):
     return {w: sum(r["verdict"] == w for r in rows) for w in VERDICTS}
+
+
+def judged(rows, fitted=()):
+    """The rows that count as evidence: a claim the calibration was fitted to does not."""
+    return [r for r in rows if r["id"] not in fitted]
+
+
+def _value_cell(r):
+    if r["seeds"] <= 1:
+        return f"{fmt(r['ours'])} (one seed)"
+    return f"{fmt(r['ours'])} ({r['seeds']} seeds: {fmt(r['spread'][0])} to {fmt(r['spread'][1])})"
+
+
+def _verdict_cell(r, fitted=False):
+    word = FITTED if fitted else r["verdict"]
+    how = "the calibration was fitted to it: not evidence" if fitted else r["how"]
+    return Raw(f"<b>{esc(word)}</b>: {esc(how)}")
+
+
+def _verdict_class(r, fitted=False):
+    return "fitted" if fitted else ROW_CLASS.get(r["verdict"], "na")
+
+
+def claims_pair_html(rows, cal):
+    """paper | as stated | calibrated, each with its seeds' spread and verdict."""
+    trs = []
+    for r, c in zip(rows, cal.rows):
+        fitted = r["id"] in cal.fitted
+        cells = [r["figure"], r["run"], r["claim"], fmt(r.get("paper")), _value_cell(r),
+                 Classed(_verdict_cell(r), _verdict_class(r)), _value_cell(c),
+                 Classed(_verdict_cell(c, fitted), _verdict_class(c, fitted)), r["note"]]
+        trs.append((f' class="pair" data-claim="{esc(r["id"])}"', cells))  # each verdict cell has its colour
+    head = ["figure", "run", "paper's claim", "paper", "as stated: ours", "as stated: verdict", "calibrated: ours",
+            "calibrated: verdict", "how measured (as stated)"]
+    return table(head, trs, ' id="claims"')
+
+
+def _short(claim):
+    """A claim's words up to its first parenthesis or colon of explanation."""
+    text = claim["claim"]
+    for mark in (" (", ": "):
+        text = text.split(mark)[0]
+    return f"{claim['figure']} {text}"
+
+
+PHENOMENA = ("at the calibrated states and as stated", "only at the calibrated states", "only as stated",
+             "at neither", "not judged (qualitative, not measured or seed-dependent)")
+
+
+def phenomena(rows, cal):
+    """{group: [claims]}: which of the paper's phenomena the model shows where; fitted claims left out."""
+    groups = {k: [] for k in PHENOMENA}
+    for r, c in zip(rows, cal.rows):
+        if r["id"] in cal.fitted:
+            continue
+        a, b = r["verdict"] == "agrees", c["verdict"] == "agrees"
+        if a or b:
+            key = PHENOMENA[0] if a and b else PHENOMENA[1] if b else PHENOMENA[2]
+        elif {r["verdict"], c["verdict"]} & {"differs", "inconclusive"}:
+            key = PHENOMENA[3]
+        else:
+            key = PHENOMENA[4]
+        groups[key].append(_short(r))
+    return groups
+
+
+def phenomena_text(rows, cal):
+    """The report's opening paragraph on the calibrated states, as text."""
+    parts = [f"{k} ({len(v)}): {'; '.join(v) if v else 'none'}." for k, v in phenomena(rows, cal).items()]
+    return (f"Each run also ran at the solid fraction at which it gives the paper's number (the calibration; "
+            f"fitted to {', '.join(cal.fitted)}, which are therefore no evidence). The model shows the paper's "
+            f"phenomena: " + " ".join(parts))
+
+
+def phenomena_html(rows, cal):
+    items = "".join(f"<li><b>{esc(k)}</b> ({len(v)}): {esc('; '.join(v)) if v else 'none'}.</li>"
+                    for k, v in phenomena(rows, cal).items())
+    return (f'<div id="phenomena"><p><b>Where the paper\'s phenomena appear.</b> Each run also ran at the solid '
+            f"fraction at which it gives the paper's number (<a href=\"#calibration\">the calibration</a>; fitted to "
+            f"{esc(', '.join(cal.fitted))}, which are therefore no evidence). The model shows the paper's "
+            f"phenomena:</p><ul>{items}</ul></div>")
+
+
+def _verdict_text(r, fitted=False):
+    return FITTED if fitted else r["verdict"]
+
+
+def claims_pair_table(rows, cal):
+    """(head, rows of text): each claim as stated and calibrated, for Markdown."""
+    out = []
+    for r, c in zip(rows, cal.rows):
+        out.append([r["figure"], r["run"], _short(r).split(" ", 1)[1] if " " in _short(r) else r["claim"],
+                    fmt(r.get("paper")), _value_cell(r), r["verdict"], _value_cell(c),
+                    _verdict_text(c, r["id"] in cal.fitted)])
+    return ["figure", "run", "claim", "paper", "as stated", "verdict", "calibrated", "verdict"], out
+
+
+def calibration_table(calibration):
+    """(head, rows of text) of a calibration.json."""
+    rows = []
+    for run, r in calibration["runs"].items():
+        checks = "; ".join(f"{k} {fmt(v['value'])}" for k, v in r.get("check", {}).items())
+        rows.append([run, fmt(r["phi"], 4), f"{fmt(r['interval'][0], 4)} to {fmt(r['interval'][1], 4)}", r["from"],
+                     ", ".join(r["fitted_to"]), "" if r["from"] != run else ("yes" if r.get("reached") else "no"),
+                     checks, " ".join(r.get("notes", []))])
+    return ["run", "phi", "interval", "from", "fitted to", "reached", "checks (not fitted)", "notes"], rows
+
+
+def calibration_html(cal):
+    n = cal.calibration
+    text = (f"<p>Each fitted run between its walls at this profile's size, {len(n['seeds'])} seeds a point, "
+            f"{n['length']['t_star']:g} t* with the first {n['length']['transient']:g} left out (run A: its own "
+            f"length); the phi where the seeds' mean first reaches the paper's number, and the stretch where the "
+            f"seeds' spread overlaps the claim's tolerance (<code>calibration.json</code>). A check is measured "
+            f"at the chosen phi, never fitted.</p>")
+    return f'<h2 id="calibration">The calibration</h2>{text}{table(*calibration_table(n))}'
+
+
+def markdown_table(head, rows):
+    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+                     + ["| " + " | ".join(str(c).replace("|", "/") for c in r) + " |" for r in rows])
+
+
+def calibrated_markdown(profile, rows, cal):
+    """calibrated.md: the opening paragraph and the claims as stated and calibrated (fidelity_doc.py)."""
+    return (f"### The {profile} profile's claims, as stated and calibrated\n\n{phenomena_text(rows, cal)}\n\n"
+            f"{markdown_table(*claims_pair_table(rows, cal))}\n")
 
 
 def claims_html(rows):
@@ -368,6 +533,7 @@ def tradeoff_page(t):
 def contents_html(p):
     """The page's sections, linked in their order (a section the page leaves out is not listed)."""
     items = [("claims", "The paper's numbers beside ours"),
+             ("calibration", "The calibration") if p.calibrated else None,
              ("fidelity", "Why our numbers differ") if p.fidelity else None,
              ("wl", "W_l-hat"), ("figures", "Figures"), ("costs", "Cost of each run"),
              ("tradeoff", "Speed against accuracy") if p.tradeoff else None,
@@ -376,28 +542,44 @@ def contents_html(p):
     return f'<nav id="contents">Contents: {links}</nav>'
 
 
+def verdicts_html(p):
+    n = counts(p.claims)
+    out = (f'<p id="verdicts"><b>The paper\'s {len(p.claims)} claims, judged.</b> As stated: {n["agrees"]} agree, '
+           f"{n['differs']} differ, {n['inconclusive']} inconclusive (outside the tolerance but within 2 standard "
+           f"errors), {n['seed-dependent']} seed-dependent (the seeds' verdicts differ: no verdict), "
+           f"{n['qualitative']} qualitative, {n['n/a']} not measured.")
+    if p.calibrated:
+        rows = judged(p.calibrated.rows, p.calibrated.fitted)
+        c = counts(rows)
+        out += (f" Calibrated, {len(rows)} claims ({len(p.calibrated.fitted)} fitted, left out): {c['agrees']} agree, "
+                f"{c['differs']} differ, {c['inconclusive']} inconclusive, {c['seed-dependent']} seed-dependent, "
+                f"{c['qualitative']} qualitative, {c['n/a']} not measured.")
+    return out + " A verdict stands only where every seed of the run gives it.</p>"
+
+
 def render(p):
-    h, n = p.head, counts(p.claims)
+    h = p.head
     note = f"<p><b>{esc(h.profile)} profile</b>: {esc(h.description)}</p>" if h.description else ""
+    cal = p.calibrated
+    wl = wl_html(p.wl) + (f"<p>Calibrated:</p>{wl_html(p.wl_twin)}" if cal else "")
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>granular-shear report: {esc(h.profile)}</title>
 <style>{CSS}</style></head><body>
 <h1>Stress fluctuations in continuously sheared dense granular materials: reproduction ({esc(h.profile)} profile)</h1>
 <p>Zamankhan et al., Phys. Rev. E 60, 7149 (1999), rerun by granular-shear.</p>
+{phenomena_html(p.claims, cal) if cal else ""}
 {why_html(h.why) if h.why else ""}
-<p id="verdicts"><b>The paper's {len(p.claims)} claims, judged.</b> {n['agrees']} agree, {n['differs']} differ,
-{n['inconclusive']} inconclusive (outside the tolerance but within 2 standard errors), {n['seed-dependent']}
-seed-dependent (the seeds' verdicts differ: no verdict), {n['qualitative']} qualitative, {n['n/a']} not measured.
-A verdict stands only where every seed of the run gives it.</p>
+{verdicts_html(p)}
 {note}
 {contents_html(p)}
 <h2>The paper's numbers beside ours</h2>
 <p>Errors: block averages (10 blocks) for time series, standard errors over frames for structure, fit
 errors for slopes. Verdict rules are in <code>workflow/claims.yaml</code>.</p>
-{claims_html(p.claims)}
+{claims_pair_html(p.claims, cal) if cal else claims_html(p.claims)}
+{calibration_html(cal) if cal else ""}
 {fidelity_html(p.fidelity) if p.fidelity else ""}
 <h2 id="wl">W_l-hat of the crystal region (run E)</h2>
-{wl_html(p.wl)}
+{wl}
 <h2 id="figures">Figures</h2>
 {figures(p.figures)}
 <h2 id="costs">Cost of each run</h2>

@@ -13,6 +13,7 @@ import ast
 import csv
 import datetime
 import hashlib
+import json
 import os
 import platform
 import sys
@@ -20,6 +21,7 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.dirname(__file__))
+import calibration  # noqa: E402
 import claims as cl  # noqa: E402
 import fidelity_report  # noqa: E402
 import h5run  # noqa: E402
@@ -41,8 +43,25 @@ def caption(fig):
     return doc.split("\nInputs:")[0].strip()
 
 
-def paper_figures(root):
-    return [page.Figure(fig, caption(fig), os.path.join(root, "figures", f"{fig}.png")) for fig in FIGURES]
+def paper_figures(root, twin=None):
+    """Every figure; with a twin, each beside the twin's (its path in Figure.twin_path)."""
+    return [page.Figure(fig, caption(fig), os.path.join(root, "figures", f"{fig}.png"),
+                        os.path.join(twin, "figures", f"{fig}.png") if twin else None) for fig in FIGURES]
+
+
+def claim_rows(root, claims, seeds):
+    """The claims judged on a profile's runs, across its seeds."""
+    return cl.across_seeds([cl.claims_table(cl.Data(root), claims)]
+                           + [cl.claims_table(cl.Data(root, f"~s{k}"), claims) for k in seeds])
+
+
+def calibrated(a, claims):
+    """The twin's rows and the calibration, or None without a twin."""
+    if not a.twin:
+        return None
+    with open(a.calibration) as f:
+        cal = json.load(f)
+    return page.Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
 
 
 def wl_rows(root):
@@ -61,7 +80,7 @@ def read_benchmark(p):
     return rows[-1] if rows else None
 
 
-def costs(d, runs):
+def costs(d, runs, label=""):
     out = []
     for run in runs:
         for stage in ("initialise", "shear", "gr", "order", "spectra"):
@@ -69,7 +88,8 @@ def costs(d, runs):
             if b is None:
                 continue
             cpu = float(b.get("cpu_time", "nan") or "nan")
-            c = page.Cost(run, stage, float(b.get("s", "nan")), cpu, float(b.get("max_rss", "nan") or "nan"))
+            c = page.Cost(run + label, stage, float(b.get("s", "nan")), cpu,
+                          float(b.get("max_rss", "nan") or "nan"))
             if stage == "shear" and d.get(run, "run") is not None:
                 c.collisions = int(h5run.collisions(d.get(run, "run"))["total"])
                 cs = float(h5run.parameters(d.get(run, "run")).get("cpu_seconds", cpu))
@@ -78,8 +98,8 @@ def costs(d, runs):
     return out
 
 
-def scenes(d, runs):
-    return [(run, h5run.scene(d.get(run, "run"))) for run in runs if d.get(run, "run") is not None]
+def scenes(d, runs, label=""):
+    return [(run + label, h5run.scene(d.get(run, "run"))) for run in runs if d.get(run, "run") is not None]
 
 
 def sha256(p):
@@ -125,24 +145,39 @@ def main():
     ap.add_argument("--fidelity", default=None, help="the fidelity study's folder: add why our numbers differ")
     ap.add_argument("--seeds", nargs="*", type=int, default=[],
                     help="extra seeds: results/<profile>/<run>~s<seed>/ (runs without them keep one seed)")
+    ap.add_argument("--twin", default=None, help="results/<profile>-calibrated: judge the claims there too")
+    ap.add_argument("--calibration", default=None, help="results/<profile>/calibration.json (with --twin)")
+    ap.add_argument("--twin-seeds", nargs="*", type=int, default=[], help="the twin's extra seeds")
     ap.add_argument("--ci-scenes", default=os.path.join(HERE, "..", "..", "config", "scenes", "ci"))
     ap.add_argument("--out", required=True)
+    ap.add_argument("--markdown", default=None,
+                    help="calibrated.md: the claims as stated and calibrated (docs/FIDELITY.md's generated part)")
     a = ap.parse_args()
+    if bool(a.twin) != bool(a.calibration):
+        ap.error("--twin and --calibration go together")
     d = cl.Data(a.root)
     with open(a.claims) as f:
         claims = yaml.safe_load(f)
-    rows = cl.across_seeds([cl.claims_table(d, claims)]
-                           + [cl.claims_table(cl.Data(a.root, f"~s{k}"), claims) for k in a.seeds])
+    rows = claim_rows(a.root, claims, a.seeds)
     figdir = os.path.join(a.root, "figures")
     fid = fidelity(a.fidelity, figdir) if a.fidelity else None
     head = page.Head(a.profile, datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
                      platform.node(), a.runs, a.description, fid.sentences if fid else None)
+    twin = cl.Data(a.twin) if a.twin else None
+    cal = calibrated(a, claims)
     html = page.render(page.Page(
-        head, rows, fid, wl_rows(a.root), paper_figures(a.root), costs(d, a.runs),
+        head, rows, fid, wl_rows(a.root), paper_figures(a.root, a.twin),
+        costs(d, a.runs) + (costs(twin, a.runs, " calibrated") if twin else []),
         tradeoff_report.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
-        scenes(d, a.runs), provenance(d, a.runs, a.scenes)))
+        scenes(d, a.runs) + (scenes(twin, a.runs, " calibrated") if twin else []),
+        provenance(d, a.runs, a.scenes) + (provenance(twin, a.runs, None) if twin else []),
+        cal, wl_rows(a.twin) if twin else None))
     with open(a.out, "w") as f:
         f.write(html)
+    if a.markdown:
+        with open(a.markdown, "w") as f:
+            f.write(page.calibrated_markdown(a.profile, rows, cal) if cal else
+                    f"The {a.profile} profile has no calibrated twin.\n")
     print(f"report: {len(rows)} claims ({page.counts(rows)}) -> {a.out}", file=sys.stderr)
 
 

@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""The solid fraction at which each run, between its walls at the profile's size, gives the paper's
+number (docs/FIDELITY.md): results/<profile>/calibration.json.
+
+    calibration.py --profile ci --spec JSON --claims workflow/claims.yaml --runs A B ... --out calibration.json \
+        SUMMARY.json...
+
+JSON is config.yaml's calibration.<profile>, as text. For each run under `fit`, the claim it is fitted
+to gives the observable, the paper's value and the tolerance (claims.yaml, the one home of the paper's
+numbers). Over the scan the seeds' mean is interpolated linearly in phi and its first crossing of the
+paper's value from below in phi is the calibrated phi; the interval is the stretch of phi around it
+where the seeds' spread (their min to max) overlaps the claim's tolerance band. A run under `follow`
+takes the phi of the run named. Secondary observables (`check`) are interpolated at the chosen phi:
+they are reported, never fitted.
+"""
+
+import argparse
+import json
+import math
+import sys
+from collections import defaultdict
+
+import numpy as np
+import yaml
+
+import calibration_points as cpts
+
+BRACKET = 0.01  # the widest step of phi allowed around a crossing (config grids are at most this)
+FLAT = 0.03  # an interval wider than this: the observable is flat within the tolerance there
+
+# The summary's value of each observable a claim can be fitted to or checked with.
+OBSERVABLES = {
+    "mean_pstar": lambda s: s["P_star"]["mean"],
+    "mean_free_time": lambda s: s.get("mean_free_time"),
+    "crystalline_fraction": lambda s: s.get("crystalline_fraction"),
+    "crystal_z_min": lambda s: s.get("crystal_z_min"),
+    "crystal_z_max": lambda s: s.get("crystal_z_max"),
+}
+
+
+def band(claim):
+    """The claim's tolerance band [lo, hi] about the paper's value (claims.py's verdict rules)."""
+    p = claim["paper"]
+    if claim["kind"] == "factor":
+        tol = claim.get("tol", 2.0)
+        return [p / tol, p * tol]
+    if claim["kind"] == "value":
+        tol = claim.get("tol", 0.10)
+        return sorted([p * (1 - tol), p * (1 + tol)])
+    if claim["kind"] == "abs":
+        return [p - claim["tol"], p + claim["tol"]]
+    raise cpts.CalibrationError(f"claim {claim['id']}: a '{claim['kind']}' claim pins no state")
+
+
+def _finite(x):
+    return x is not None and math.isfinite(x)
+
+
+def scan(values):
+    """{phi: [value per seed]} -> sorted phi, mean, min, max arrays (non-finite values dropped)."""
+    phis, mean, lo, hi = [], [], [], []
+    for phi in sorted(values):
+        v = [x for x in values[phi] if _finite(x)]
+        if v:
+            phis.append(phi)
+            mean.append(float(np.mean(v)))
+            lo.append(min(v))
+            hi.append(max(v))
+    return np.array(phis), np.array(mean), np.array(lo), np.array(hi)
+
+
+def first_crossing(phis, mean, target):
+    """(phi where the mean first reaches the target, scanning up in phi; the bracket) or None."""
+    for i in range(len(phis) - 1):
+        a, b = mean[i] - target, mean[i + 1] - target
+        if a == 0:
+            return float(phis[i]), (float(phis[i]), float(phis[i]))
+        if a * b < 0:
+            return float(phis[i] + (phis[i + 1] - phis[i]) * a / (a - b)), (float(phis[i]), float(phis[i + 1]))
+    if len(phis) and mean[-1] == target:
+        return float(phis[-1]), (float(phis[-1]), float(phis[-1]))
+    return None
+
+
+def interval(phis, lo, hi, tol_band, phi0, step=1e-4):
+    """The stretch of phi about phi0 where [seeds' min, max] (interpolated) overlaps the tolerance band."""
+    grid = np.arange(phis[0], phis[-1] + step / 2, step)
+    ok = (np.interp(grid, phis, hi) >= tol_band[0]) & (np.interp(grid, phis, lo) <= tol_band[1])
+    k = int(np.argmin(np.abs(grid - phi0)))
+    if not ok[k]:
+        return [phi0, phi0]
+    a = b = k
+    while a > 0 and ok[a - 1]:
+        a -= 1
+    while b < len(grid) - 1 and ok[b + 1]:
+        b += 1
+    return [round(float(grid[a]), 4), round(float(grid[b]), 4)]
+
+
+def fit_run(run, fit, claim, summaries):
+    """One fitted run's record: phi, interval, the points used, notes, the checks."""
+    measure = claim["measure"]
+    values = defaultdict(list)
+    points = []
+    for s in summaries:
+        v = OBSERVABLES[measure](s)
+        values[s["solid_fraction"]].append(v)
+        points.append({"phi": s["solid_fraction"], "seed": s["seed"], "value": v, "t_star": s["t_star"],
+                       "collisions": s["collisions"], "point": s["name"]})
+    phis, mean, lo, hi = scan(values)
+    target = claim["paper"]
+    where = f"fit.{run}.solid_fraction"
+    if len(phis) < 2:
+        raise cpts.CalibrationError(f"{where}: run {run} has fewer than two measured solid fractions")
+    found = first_crossing(phis, mean, target)
+    notes = []
+    if found is None:
+        if not fit.get("nearest"):
+            raise cpts.CalibrationError(
+                f"{where}: run {run}'s {measure} ({', '.join(f'{m:.3g}' for m in mean)} over phi "
+                f"{phis[0]:g} to {phis[-1]:g}) never crosses the paper's {target:g} ({claim['id']}): widen the scan")
+        # The scan cannot reach the paper's number (a packing limit): the point nearest it, in ratio.
+        k = int(np.argmin(np.abs(np.log(mean / target))))
+        phi, bracket = float(phis[k]), (float(phis[k]), float(phis[k]))
+        notes.append(f"{measure} never reaches the paper's {target:g} over phi {phis[0]:g} to {phis[-1]:g} "
+                     f"({mean[0]:.3g} to {mean[-1]:.3g}): the nearest point, phi {phi:g} ({mean[k]:.3g}), is taken")
+    else:
+        phi, bracket = found
+    tol_band = band(claim)
+    iv = interval(phis, lo, hi, tol_band, phi)
+    if bracket[1] - bracket[0] > BRACKET + 1e-9:
+        notes.append(f"the crossing's bracket {bracket[0]:g} to {bracket[1]:g} is wider than {BRACKET:g}: add points")
+    if iv[1] - iv[0] > FLAT:
+        notes.append(f"{measure} is within the tolerance of {claim['id']} over phi {iv[0]:g} to {iv[1]:g}: "
+                     f"flat there; the first crossing from below is taken")
+    for end, edge in ((iv[0], phis[0]), (iv[1], phis[-1])):
+        if abs(end - edge) < 1e-9:
+            notes.append(f"the interval reaches the scan's end at phi {edge:g}: it may extend beyond it")
+    record = {"phi": round(phi, 4), "interval": iv, "fitted_to": [claim["id"]], "from": run,
+              "reached": found is not None,
+              "target": {"claim": claim["id"], "measure": measure, "paper": target, "tolerance_band": tol_band},
+              "bracket": list(bracket), "notes": notes, "points": sorted(points, key=lambda p: (p["phi"], p["seed"])),
+              "scan": {"phi": phis.tolist(), "mean": mean.tolist(), "min": lo.tolist(), "max": hi.tolist()}}
+    record["check"] = checks(fit.get("check", []), summaries, phi)
+    return record
+
+
+def checks(names, summaries, phi):
+    """Each secondary observable's seeds' mean, interpolated at phi (reported, not fitted)."""
+    out = {}
+    for obs in names:
+        values = defaultdict(list)
+        for s in summaries:
+            values[s["solid_fraction"]].append(OBSERVABLES[obs](s))
+        phis, mean, lo, hi = scan(values)
+        out[obs] = {"value": float(np.interp(phi, phis, mean)) if len(phis) else None,
+                    "min": float(np.interp(phi, phis, lo)) if len(phis) else None,
+                    "max": float(np.interp(phi, phis, hi)) if len(phis) else None}
+    return out
+
+
+def calibrate(spec, claims, summaries, runs):
+    """{run: record} for every run of `runs`: fitted (spec fit), followed (spec follow)."""
+    by_id = {c["id"]: c for c in claims}
+    per_run = defaultdict(list)
+    for s in summaries:
+        per_run[cpts.run_of(s["name"])].append(s)
+    out = {}
+    for run, fit in spec["fit"].items():
+        if fit["claim"] not in by_id:
+            raise cpts.CalibrationError(f"fit.{run}.claim: '{fit['claim']}' is not in claims.yaml")
+        out[run] = fit_run(run, fit, by_id[fit["claim"]], per_run[run])
+    for run, source in spec.get("follow", {}).items():
+        s = out[source]
+        out[run] = {"phi": s["phi"], "interval": s["interval"], "fitted_to": s["fitted_to"], "from": source,
+                    "notes": [f"no number of its own: takes run {source}'s phi (same stated solid fraction, "
+                              f"nearest grains)"], "points": []}
+    missing = [r for r in runs if r not in out]
+    if missing:
+        raise cpts.CalibrationError(f"runs {', '.join(missing)} are neither fitted nor followed")
+    return {r: out[r] for r in runs}
+
+
+def fitted_claims(cal):
+    """The claim ids a calibration was fitted to: they are no evidence at the calibrated state."""
+    return sorted({c for rec in cal["runs"].values() for c in rec["fitted_to"]})
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--spec", required=True)
+    ap.add_argument("--claims", required=True)
+    ap.add_argument("--profile", required=True)
+    ap.add_argument("--runs", nargs="+", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("summaries", nargs="+")
+    a = ap.parse_args()
+    spec = json.loads(a.spec)
+    with open(a.claims) as f:
+        claims = yaml.safe_load(f)
+    summaries = []
+    for p in a.summaries:
+        with open(p) as f:
+            summaries.append(json.load(f))
+    try:
+        runs = calibrate(spec, claims, summaries, a.runs)
+    except cpts.CalibrationError as e:
+        print(f"config/config.yaml: calibration.{a.profile}.{e}", file=sys.stderr)
+        sys.exit(2)
+    out = {"profile": a.profile, "length": {"t_star": spec["t_star"], "transient": spec["transient"]},
+           "seeds": spec["seeds"], "runs": runs}
+    with open(a.out, "w") as f:
+        json.dump(out, f, indent=1)
+    for run, r in runs.items():
+        print(f"{run}: phi {r['phi']:.4g} [{r['interval'][0]:.4g}, {r['interval'][1]:.4g}] from {r['from']}",
+              file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
