@@ -150,7 +150,7 @@ def test_report_judges_each_claim_as_stated_and_calibrated(ci_run):
     assert head[3:8] == ["paper", "as stated: ours", "as stated: verdict", "calibrated: ours", "calibrated: verdict"]
     fitted = {r["fitted_to"][0] for r in json.loads((ci_run.profile_dir / "calibration.json").read_text())
               ["runs"].values()}
-    for row in re.findall(r'<tr class="pair" data-claim="([^"]+)">(.*?)</tr>', table, re.S):
+    for row in re.findall(r'<tr class="claim" data-claim="([^"]+)">(.*?)</tr>', table, re.S):
         cid, cells = row
         calibrated = re.findall(r"<td[^>]*>(.*?)</td>", cells, re.S)[7]
         assert ("<b>fitted</b>" in calibrated) == (cid in fitted), cid

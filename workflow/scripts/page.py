@@ -209,18 +209,15 @@ def claims_pair_html(rows, cal):
         cells = [r["figure"], r["run"], r["claim"], fmt(r.get("paper")), _value_cell(r),
                  Classed(_verdict_cell(r), _verdict_class(r)), _value_cell(c),
                  Classed(_verdict_cell(c, fitted), _verdict_class(c, fitted)), r["note"]]
-        trs.append((f' class="pair" data-claim="{esc(r["id"])}"', cells))  # each verdict cell has its colour
+        trs.append((f' class="claim" data-claim="{esc(r["id"])}"', cells))  # each verdict cell has its colour
     head = ["figure", "run", "paper's claim", "paper", "as stated: ours", "as stated: verdict", "calibrated: ours",
             "calibrated: verdict", "how measured (as stated)"]
     return table(head, trs, ' id="claims"')
 
 
 def _short(claim):
-    """A claim's words up to its first parenthesis or colon of explanation."""
-    text = claim["claim"]
-    for mark in (" (", ": "):
-        text = text.split(mark)[0]
-    return f"{claim['figure']} {text}"
+    """A claim's name in the lists: its figure and its `short` (claims.yaml)."""
+    return f"{claim['figure']}: {claim.get('short', claim['claim'])}"
 
 
 PHENOMENA = ("at the calibrated states and as stated", "only at the calibrated states", "only as stated",
@@ -244,21 +241,23 @@ def phenomena(rows, cal):
     return groups
 
 
-def phenomena_text(rows, cal):
-    """The report's opening paragraph on the calibrated states, as text."""
-    parts = [f"{k} ({len(v)}): {'; '.join(v) if v else 'none'}." for k, v in phenomena(rows, cal).items()]
+def _fitted_text(cal):
     return (f"Each run also ran at the solid fraction at which it gives the paper's number (the calibration; "
             f"fitted to {', '.join(cal.fitted)}, which are therefore no evidence). The model shows the paper's "
-            f"phenomena: " + " ".join(parts))
+            f"phenomena:")
+
+
+def phenomena_markdown(rows, cal):
+    """The report's opening paragraph on the calibrated states, as Markdown."""
+    items = [f"- **{k}** ({len(v)}): {'; '.join(v) if v else 'none'}." for k, v in phenomena(rows, cal).items()]
+    return _fitted_text(cal) + "\n\n" + "\n".join(items)
 
 
 def phenomena_html(rows, cal):
     items = "".join(f"<li><b>{esc(k)}</b> ({len(v)}): {esc('; '.join(v)) if v else 'none'}.</li>"
                     for k, v in phenomena(rows, cal).items())
-    return (f'<div id="phenomena"><p><b>Where the paper\'s phenomena appear.</b> Each run also ran at the solid '
-            f"fraction at which it gives the paper's number (<a href=\"#calibration\">the calibration</a>; fitted to "
-            f"{esc(', '.join(cal.fitted))}, which are therefore no evidence). The model shows the paper's "
-            f"phenomena:</p><ul>{items}</ul></div>")
+    return (f'<div id="phenomena"><p><b>Where the paper\'s phenomena appear.</b> {esc(_fitted_text(cal))}</p>'
+            f"<ul>{items}</ul></div>")
 
 
 def _verdict_text(r, fitted=False):
@@ -269,7 +268,7 @@ def claims_pair_table(rows, cal):
     """(head, rows of text): each claim as stated and calibrated, for Markdown."""
     out = []
     for r, c in zip(rows, cal.rows):
-        out.append([r["figure"], r["run"], _short(r).split(" ", 1)[1] if " " in _short(r) else r["claim"],
+        out.append([r["figure"], r["run"], r.get("short", r["claim"]),
                     fmt(r.get("paper")), _value_cell(r), r["verdict"], _value_cell(c),
                     _verdict_text(c, r["id"] in cal.fitted)])
     return ["figure", "run", "claim", "paper", "as stated", "verdict", "calibrated", "verdict"], out
@@ -303,7 +302,7 @@ def markdown_table(head, rows):
 
 def calibrated_markdown(profile, rows, cal):
     """calibrated.md: the opening paragraph and the claims as stated and calibrated (fidelity_doc.py)."""
-    return (f"### The {profile} profile's claims, as stated and calibrated\n\n{phenomena_text(rows, cal)}\n\n"
+    return (f"### The {profile} profile's claims, as stated and calibrated\n\n{phenomena_markdown(rows, cal)}\n\n"
             f"{markdown_table(*claims_pair_table(rows, cal))}\n")
 
 
