@@ -76,7 +76,7 @@ def ci_run(tmp_path_factory):
     run.workdir.mkdir()
     write_config(run.config, run.results, run.scenes)
     t0 = time.monotonic()
-    run.proc = run.smk("--cores", "2")
+    run.proc = run.smk("--cores", "2", timeout=2400)  # a guard, not a budget: a loaded machine is slow
     run.elapsed = time.monotonic() - t0
     print(f"\nci workflow: {run.elapsed:.1f} s wall on 2 cores")
     with open(base / "timing.txt", "w") as f:

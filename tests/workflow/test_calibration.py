@@ -90,7 +90,18 @@ def test_a_flat_curve_takes_the_first_crossing_from_below_and_says_it_is_flat():
     e = out["E"]
     assert e["phi"] == pytest.approx(0.45 + 0.01 * 1.5 / 1.6, abs=1e-4)  # 0.4594, not a later one
     assert e["interval"][1] == 0.5 and any("flat" in n for n in e["notes"])
-    assert any("scan's end" in n for n in e["notes"])
+    assert any("scan's end" in n for n in e["notes"]) and e["other_intervals"] == []
+
+
+def test_a_curve_that_falls_back_reports_its_other_stretch():
+    # E at the paper's size: up through 11.5, a peak, down as it crystallises, and back within tolerance
+    values = {0.45: 10.0, 0.46: 11.2, 0.47: 12.4, 0.48: 13.5, 0.49: 14.4, 0.5: 12.0, 0.51: 12.1}
+    s = [_summary("E", phi, 1, v) for phi, v in values.items()]
+    e = cal.calibrate(_spec(E={"claim": "meanP_E", "solid_fraction": list(values)}), CLAIMS, s, ["E"])["E"]
+    assert 0.46 < e["phi"] < 0.47 and e["interval"][1] < 0.48
+    (other,) = e["other_intervals"]
+    assert other["interval"][0] > 0.49 and other["interval"][1] == 0.51
+    assert any("gives the paper's number too" in n for n in e["notes"])
 
 
 def test_a_bracket_wider_than_the_step_is_noted():

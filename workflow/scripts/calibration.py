@@ -82,19 +82,28 @@ def first_crossing(phis, mean, target):
     return None
 
 
-def interval(phis, lo, hi, tol_band, phi0, step=1e-4):
-    """The stretch of phi about phi0 where [seeds' min, max] (interpolated) overlaps the tolerance band."""
+def stretches(phis, lo, hi, tol_band, step=1e-4):
+    """Every stretch [a, b] of phi where [seeds' min, max] (interpolated) overlaps the tolerance band."""
     grid = np.arange(phis[0], phis[-1] + step / 2, step)
     ok = (np.interp(grid, phis, hi) >= tol_band[0]) & (np.interp(grid, phis, lo) <= tol_band[1])
-    k = int(np.argmin(np.abs(grid - phi0)))
-    if not ok[k]:
-        return [phi0, phi0]
-    a = b = k
-    while a > 0 and ok[a - 1]:
-        a -= 1
-    while b < len(grid) - 1 and ok[b + 1]:
-        b += 1
-    return [round(float(grid[a]), 4), round(float(grid[b]), 4)]
+    out, start = [], None
+    for i, inside in enumerate(ok):
+        if inside and start is None:
+            start = i
+        if start is not None and (not inside or i == len(ok) - 1):
+            end = i if inside else i - 1
+            out.append([round(float(grid[start]), 4), round(float(grid[end]), 4)])
+            start = None
+    return out
+
+
+def interval(phis, lo, hi, tol_band, phi0):
+    """The stretch about phi0 (where the tolerance band and the seeds' spread meet), and the others."""
+    all_ = stretches(phis, lo, hi, tol_band)
+    for s in all_:
+        if s[0] - 1e-4 <= phi0 <= s[1] + 1e-4:
+            return s, [o for o in all_ if o is not s]
+    return [phi0, phi0], all_
 
 
 def fit_run(run, fit, claim, summaries):
@@ -127,7 +136,7 @@ def fit_run(run, fit, claim, summaries):
     else:
         phi, bracket = found
     tol_band = band(claim)
-    iv = interval(phis, lo, hi, tol_band, phi)
+    iv, others = interval(phis, lo, hi, tol_band, phi)
     if bracket[1] - bracket[0] > BRACKET + 1e-9:
         notes.append(f"the crossing's bracket {bracket[0]:g} to {bracket[1]:g} is wider than {BRACKET:g}: add points")
     if iv[1] - iv[0] > FLAT:
@@ -142,6 +151,12 @@ def fit_run(run, fit, claim, summaries):
               "bracket": list(bracket), "notes": notes, "points": sorted(points, key=lambda p: (p["phi"], p["seed"])),
               "scan": {"phi": phis.tolist(), "mean": mean.tolist(), "min": lo.tolist(), "max": hi.tolist()}}
     record["check"] = checks(fit.get("check", []), summaries, phi)
+    # Further stretches that also give the paper's number (a curve that falls back, as run E's where
+    # it crystallises): reported with the checks at their middle, never chosen.
+    record["other_intervals"] = [{"interval": o, "check": checks(fit.get("check", []), summaries, sum(o) / 2)}
+                                 for o in others]
+    for o in others:
+        notes.append(f"phi {o[0]:g} to {o[1]:g} gives the paper's number too (not chosen: the first crossing is)")
     return record
 
 
