@@ -45,6 +45,27 @@ set(GRANULAR_SCHEMA ${CMAKE_SOURCE_DIR}/config/scene.schema.json)
 add_subdirectory(engine)
 add_subdirectory(analysis)
 
+# nlohmann-json (scene.hpp includes it, so nearly every source parses it),
+# Eigen and the standard headers, compiled once into one precompiled header
+# for the libraries from granular_stage on and their programs. The holder has
+# their definitions (JSON_DIAGNOSTICS changes json's layout).
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/granular_pch.cpp CONTENT "// holds the libraries' precompiled header\n")
+add_library(granular_pch OBJECT ${CMAKE_BINARY_DIR}/granular_pch.cpp)
+target_link_libraries(granular_pch PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_definitions(granular_pch PRIVATE JSON_DIAGNOSTICS=1)
+target_precompile_headers(granular_pch PRIVATE
+  <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>
+  <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional> <limits>
+  <optional> <sstream> <string> <vector>)
+foreach(t granular_stage granular_run granular_analysis initialise shear measure-gr measure-order spectra
+          engine-bench model-bench)
+  target_precompile_headers(${t} REUSE_FROM granular_pch)
+endforeach()
+# Not the valijson sources: no faster with it, and GCC then reports false
+# -Wstringop-overflow inside the standard headers.
+set_source_files_properties(engine/stage/src/scene.cpp engine/stage/src/scene_match.cpp
+                            DIRECTORY engine/stage PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
 if(GRANULAR_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -9,14 +9,19 @@ JOBS := 2
 deps:
 	bash .ci/deps
 
+# Ninja for a new build folder (it compiles a library's dependants while the
+# library links, and keeps both cores busy); a folder already configured keeps
+# its generator, since cmake refuses to change it.
+CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(wildcard $(BUILD)/CMakeCache.txt),,-G Ninja)
+
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	$(CONFIGURE)
 	cmake --build $(BUILD) -j$(JOBS)
 
 # The five stage programs alone: all the workflow and its tests need.
 PROGRAMS := initialise shear measure-gr measure-order spectra
 programs: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	$(CONFIGURE)
 	cmake --build $(BUILD) -j$(JOBS) --target $(PROGRAMS)
 
 # Every test: the linters, GoogleTest through ctest (unit, physics, analysis,

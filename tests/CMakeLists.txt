@@ -1,13 +1,49 @@
 # GoogleTest suites through ctest. Labels: unit, physics, analysis, extremes,
 # faults, fuzz, and long: the cases `make test` leaves to `make test-long`. GRANULAR_TEST_PROPERTIES, when set by the caller, adds ctest
 # properties to every test of the suite.
-function(granular_test name label)
+
+# What ctest runs, and all tests/run_all.sh builds: the test executables, the
+# programs they start, the fuzzers; not the benchmarks (build/bin/engine-bench).
+add_custom_target(test-programs)
+add_dependencies(test-programs initialise shear measure-gr measure-order spectra)
+
+# The headers every suite parses (GoogleTest, nlohmann-json, Eigen, HDF5, the
+# standard library), compiled once into one precompiled header that each test
+# executable reuses: the definitions and flags must match the tests', so the
+# holder links what they link and gets their definitions.
+set(GRANULAR_TEST_DEFINITIONS GRANULAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "// holds the tests' precompiled header\n")
+add_library(granular_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+target_link_libraries(granular_test_pch PRIVATE granular_run granular_analysis GTest::gtest)
+target_compile_definitions(granular_test_pch PRIVATE ${GRANULAR_TEST_DEFINITIONS})
+set(GRANULAR_TEST_HEADERS
+  <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry> <hdf5.h>
+  <algorithm> <array> <chrono> <cmath> <complex> <cstdint> <cstdlib> <filesystem> <fstream>
+  <functional> <limits> <map> <numbers> <optional> <random> <set> <sstream> <string> <thread> <vector>)
+target_precompile_headers(granular_test_pch PRIVATE ${GRANULAR_TEST_HEADERS})
+
+# The same at -O0, for the suites that only start the programs and read
+# their files (tests/faults): half the compile time, nothing slower that counts.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_O0.cpp CONTENT "// holds the -O0 tests' precompiled header\n")
+add_library(granular_test_pch_O0 OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_O0.cpp)
+target_link_libraries(granular_test_pch_O0 PRIVATE granular_run granular_analysis GTest::gtest)
+target_compile_definitions(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_DEFINITIONS})
+target_compile_options(granular_test_pch_O0 PRIVATE -O0)
+target_precompile_headers(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_HEADERS})
+
+# One test executable: its sources, the libraries, the shared precompiled header.
+function(granular_test_executable name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE granular_run GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE granular_analysis)
-  target_compile_definitions(${name} PRIVATE
-    GRANULAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  target_link_libraries(${name} PRIVATE granular_run granular_analysis GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE ${GRANULAR_TEST_DEFINITIONS})
+  target_precompile_headers(${name} REUSE_FROM granular_test_pch)
+  add_dependencies(test-programs ${name})
+endfunction()
+
+function(granular_test name label)
+  granular_test_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${GRANULAR_TEST_PROPERTIES} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# make test after the stage programs are built: the C++ tests' build and
+# make test after the stage programs are built: the C++ tests' build (the
+# target test-programs: all ctest runs, not the benchmarks) and
 # ctest (but the label long) run in the background, into BUILD/ctest.log,
 # while pytest of the ci profile, which needs only the programs, runs in
 # front; the two fill each other's idle core. The log is printed when both
@@ -8,7 +9,7 @@
 set -u
 build=${1:-build} jobs=${2:-2} python=${3:-/usr/bin/python3}
 log="$build/ctest.log"
-(cmake --build "$build" -j"$jobs" && ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE long) >"$log" 2>&1 &
+(cmake --build "$build" -j"$jobs" --target test-programs && ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE long) >"$log" 2>&1 &
 cpp=$!
 "$python" -m pytest -q tests/workflow
 workflow=$?

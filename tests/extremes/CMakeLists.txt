@@ -18,6 +18,7 @@ endforeach()
 unset(GRANULAR_TEST_PROPERTIES)
 
 add_executable(stability-table stability_table.cpp)
+add_dependencies(test-programs stability-table)
 add_test(NAME extremes_stability_table
          COMMAND stability-table ${CMAKE_BINARY_DIR}/stability-rows ${CMAKE_BINARY_DIR}/STABILITY.md
                  ${CMAKE_SOURCE_DIR}/docs/STABILITY.md)

@@ -18,6 +18,7 @@ message(STATUS "scene fuzzer (clang -fsanitize=fuzzer): ${GRANULAR_FUZZ}")
 # The HDF5 inputs under a deterministic mutator (GCC, every build): 240 cases,
 # about a minute; GRANULAR_FUZZ_CASES=N build/bin/hdf5-fuzzer for a long campaign.
 add_executable(hdf5-fuzzer hdf5_fuzz.cpp)
+add_dependencies(test-programs hdf5-fuzzer)
 target_link_libraries(hdf5-fuzzer PRIVATE granular_run)
 target_include_directories(hdf5-fuzzer PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(hdf5-fuzzer PRIVATE GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
@@ -40,6 +41,7 @@ if(GRANULAR_FUZZ)
             ${stage}/include/granular/json_duplicates.hpp ${io}/include/granular/error.hpp
     COMMENT "clang++ scene-fuzzer (libFuzzer, ASan, UBSan)")
   add_custom_target(scene-fuzzer ALL DEPENDS ${fuzzer})
+  add_dependencies(test-programs scene-fuzzer)
   # A fixed time, a fixed seed; new inputs go to the build tree, crashes to
   # fuzz-artifacts/ (copy one into tests/fuzz/regressions/ when fixed).
   add_test(NAME fuzz_scene_parser
