@@ -29,7 +29,7 @@ function(granular_listed dir)
 endfunction()
 
 set(UNIT_TESTS apart cells collision_rules event_queue h5_growing h5_strings log_histogram neighbourhoods new_observer
-    observers progress)
+    observers progress storage_order)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/unit ${UNIT_TESTS})
 foreach(t ${UNIT_TESTS})
   granular_test(unit_${t}_test unit unit/${t}_test.cpp)

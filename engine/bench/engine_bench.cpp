@@ -2,8 +2,12 @@
 // repeated runs, for elastic periodic gases and a rough Walton gas, and the
 // memory per grain of the engine's arrays.
 //   engine-bench [--n N] [--phi PHI] [--rule smooth|walton] [--observers all|none] [--collisions C] [--repeats R]
+//                [--reorder P] [--scaling]
 // The observers are, by default, all a gas's collisions can feed (counts,
 // virial, dissipation); `none` times the bare loop.
+// --scaling: the rate from N = 4000 to 1000000 against N = 4000, the
+// packing made fast (growth rate 1) and each point timed over at least 10
+// collisions a grain after 2 to settle.
 // Without flags: the table (phi 0.5 and 0.58 at N = 4000 and 32000,
 // Walton at phi 0.565). Under `valgrind --tool=callgrind --instr-atstart=no`
 // only the timed loop is instrumented (docs/PERFORMANCE.md: simulated cache
@@ -27,12 +31,23 @@ using namespace granular;
 
 namespace {
 
-Scene bench_scene(int n, double phi, bool rough) {
+struct Options {
+  std::uint64_t collisions = 5000000, settle = 500000;
+  int repeats = 5;
+  double skin = kDefaultSkin, growth_rate = 0.02;
+  std::uint64_t reorder = kReorderEvents;
+};
+
+struct Point {
+  double median = 0, pack_seconds = 0, timed_seconds = 0, bytes_per_grain = 0;
+};
+
+Scene bench_scene(int n, double phi, bool rough, double growth_rate) {
   nlohmann::json j = {{"name", "bench"},
                       {"seed", 1},
                       {"geometry", {{"kind", "periodic"}, {"box", {1.0, 1.0, 1.0}}}},
                       {"grains", {{"count", n}, {"solid_fraction", phi}}},
-                      {"initialise", {{"temperature", 1.0}}}};
+                      {"initialise", {{"temperature", 1.0}, {"growth_rate", growth_rate}}}};
   if (rough) j["collision"] = {{"restitution", 0.93}, {"friction", 0.123}, {"beta0", 0.4}};
   return scene_from_json(j, "<bench>");
 }
@@ -40,24 +55,28 @@ Scene bench_scene(int n, double phi, bool rough) {
 using AllObservers = ObserverSet<Counts, Virial, Dissipation>;
 
 template <class Observers, class Rule>
-double rate_once(const World& packed, Rule rule, std::uint64_t collisions, double skin, std::size_t& bytes) {
+double rate_once(const World& packed, Rule rule, const Options& o, std::size_t& bytes, double& seconds) {
   World w = packed;
-  Engine<Rule, Observers> engine(w.geometry, w.state, rule, std::nullopt, skin);
+  Engine<Rule, Observers> engine(w.geometry, w.state, rule, std::nullopt, o.skin);
+  engine.set_reorder_period(o.reorder);
   engine.start(0.0);
-  engine.run(kNever, collisions / 10, ~0ull);  // settle
+  engine.run(kNever, o.settle, ~0ull);
+  const std::uint64_t collisions = o.collisions;
   const std::uint64_t c0 = engine.stats.collisions;
   const EngineStats s0 = engine.stats;
   CALLGRIND_START_INSTRUMENTATION;
   const std::clock_t start = std::clock();
   engine.run(kNever, c0 + collisions, ~0ull);
   const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
+  seconds += cpu;
   CALLGRIND_STOP_INSTRUMENTATION;
   const State& s = w.state;
   bytes = sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
           sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() + engine.bytes();
   const double per = 1.0 / double(engine.stats.collisions - c0);
   std::size_t partners = 0;
-  for (int i = 0; i < s.size(); ++i) partners += engine.neighbourhoods().of(i).size();
+  const Neighbourhoods near = engine.neighbourhoods();
+  for (int i = 0; i < s.size(); ++i) partners += near.of(i).size();
   std::fprintf(stderr, "  per collision: %.3f events, %.3f neighbourhood updates, %.3f stale; %.1f partners a list\n",
                per * double(engine.stats.events - s0.events),
                per * double(engine.stats.neighbourhood_updates - s0.neighbourhood_updates),
@@ -66,50 +85,83 @@ double rate_once(const World& packed, Rule rule, std::uint64_t collisions, doubl
 }
 
 template <class Observers>
-void bench(int n, double phi, bool rough, std::uint64_t collisions, int repeats, double skin) {
-  Scene scene = bench_scene(n, phi, rough);
+Point bench(int n, double phi, bool rough, const Options& o) {
+  Scene scene = bench_scene(n, phi, rough, o.growth_rate);
   World packed = make_world(scene);  // one packing, timed runs from it
+  const std::clock_t pack_start = std::clock();
   compress(scene, packed);
   thermalise(scene, packed);
+  Point p;
+  p.pack_seconds = double(std::clock() - pack_start) / CLOCKS_PER_SEC;
   std::vector<double> rates;
   std::size_t bytes = 0;
-  for (int k = 0; k < repeats; ++k) {
+  for (int k = 0; k < o.repeats; ++k) {
     if (rough)
       rates.push_back(
-          rate_once<Observers>(packed, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, collisions, skin, bytes));
-    else rates.push_back(rate_once<Observers>(packed, Smooth<ConstantRestitution>{{1.0}}, collisions, skin, bytes));
+          rate_once<Observers>(packed, Walton<ConstantRestitution>{{0.93}, 0.123, 0.4}, o, bytes, p.timed_seconds));
+    else rates.push_back(rate_once<Observers>(packed, Smooth<ConstantRestitution>{{1.0}}, o, bytes, p.timed_seconds));
   }
   std::sort(rates.begin(), rates.end());
+  p.median = rates[rates.size() / 2];
+  p.bytes_per_grain = double(bytes) / n;
   std::printf("%-7s N=%-6d phi=%.3f  median %.3g collisions/CPU-s  (min %.3g, max %.3g, %d runs)  %.0f bytes/grain\n",
-              rough ? "walton" : "smooth", n, phi, rates[rates.size() / 2], rates.front(), rates.back(), repeats,
-              double(bytes) / n);
+              rough ? "walton" : "smooth", n, phi, p.median, rates.front(), rates.back(), o.repeats, p.bytes_per_grain);
   std::fflush(stdout);
+  return p;
+}
+
+// The cost of a collision against N, as a Markdown table after the points' own lines.
+template <class Observers>
+void scaling(double phi, bool rough, Options o) {
+  o.growth_rate = 1.0;
+  const std::uint64_t timed = o.collisions;
+  std::vector<std::pair<int, Point>> points;
+  for (const int n : {4000, 16000, 64000, 256000, 1000000}) {
+    o.collisions = std::max<std::uint64_t>(timed, 10ull * n);
+    o.settle = std::max<std::uint64_t>(o.collisions / 10, 2ull * n);
+    points.emplace_back(n, bench<Observers>(n, phi, rough, o));
+  }
+  std::printf(
+      "\n| N | collisions per CPU-second | against N = 4000 | bytes per grain | packing CPU s | timed CPU s |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const auto& [n, p] : points)
+    std::printf("| %d | %.3g | %.2f | %.0f | %.1f | %.1f |\n", n, p.median, p.median / points.front().second.median,
+                p.bytes_per_grain, p.pack_seconds, p.timed_seconds);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app("Engine benchmark: collisions per CPU-second (median of repeats) and bytes per grain.", "engine-bench");
-  int n = 0, repeats = 5;
-  double phi = 0.5, skin = kDefaultSkin;
+  int n = 0;
+  double phi = 0.5;
+  bool scale = false;
+  Options o;
   std::string rule = "smooth", observers = "all";
-  std::uint64_t collisions = 5000000;
   app.add_option("--n", n, "grains (0: the standard table)");
   app.add_option("--phi", phi, "solid fraction");
   app.add_option("--rule", rule, "smooth or walton")->check(CLI::IsMember({"smooth", "walton"}));
   app.add_option("--observers", observers, "all (counts, virial, dissipation) or none")
       ->check(CLI::IsMember({"all", "none"}));
-  app.add_option("--collisions", collisions, "collisions timed per run");
-  app.add_option("--repeats", repeats, "runs per point");
-  app.add_option("--skin", skin, "neighbourhood skin, in diameters");
+  app.add_option("--collisions", o.collisions, "collisions timed per run (a tenth more settle first)");
+  app.add_option("--repeats", o.repeats, "runs per point");
+  app.add_option("--skin", o.skin, "neighbourhood skin, in diameters");
+  app.add_option("--reorder", o.reorder, "events per particle between reorderings of the storage (0: never)");
+  app.add_option("--growth-rate", o.growth_rate, "the packing's growth rate (--scaling: 1)");
+  app.add_flag("--scaling", scale, "the rate at N = 4000 ... 1000000 against N = 4000");
   CLI11_PARSE(app, argc, argv);
+  o.settle = o.collisions / 10;
   const auto run = observers == "all" ? bench<AllObservers> : bench<ObserverSet<>>;
+  if (scale) {
+    (observers == "all" ? scaling<AllObservers> : scaling<ObserverSet<>>)(phi, rule == "walton", o);
+    return 0;
+  }
   if (n > 0) {
-    run(n, phi, rule == "walton", collisions, repeats, skin);
+    run(n, phi, rule == "walton", o);
     return 0;
   }
   for (int size : {4000, 32000})
-    for (double f : {0.5, 0.58}) run(size, f, false, collisions, repeats, skin);
-  run(4000, 0.565, true, collisions, repeats, skin);
+    for (double f : {0.5, 0.58}) run(size, f, false, o);
+  run(4000, 0.565, true, o);
   return 0;
 }

@@ -74,7 +74,7 @@ void drive(int n, int steps, std::uint64_t seed) {
     const double now = now_raw < kNever ? now_raw : 0.0;
     const double p = u(rng);
     if (p < 0.001) {  // a checkpoint's reload
-      q.rebuild(std::vector<Event>(q.events()));
+      q.rebuild(std::vector<Event>(q.events().begin(), q.events().end()));
       continue;
     }
     if (p < 0.002) {  // everything kNever for a moment, then back

@@ -27,7 +27,7 @@ TEST(Neighbourhoods, EntriesNameTheNearestImageInBothListsAfterWrapping) {
   engine.run(kNever, 40000, ~0ull);  // about a diameter of travel each: many wraps
   ASSERT_GT(engine.stats.neighbourhood_updates, 2000u);
   const double T = engine.now();
-  const Neighbourhoods& near = engine.neighbourhoods();
+  const Neighbourhoods near = engine.neighbourhoods();
   std::size_t entries = 0, across = 0;
   for (int i = 0; i < s.size(); ++i)
     for (const std::int32_t entry : near.of(i)) {

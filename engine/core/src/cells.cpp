@@ -57,6 +57,49 @@ void CellGrid::grow() {
   capacity_ = wider;
 }
 
+namespace {
+
+// The bits of x spread to every third place: one coordinate of a Morton code.
+std::uint64_t spread(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+}  // namespace
+
+std::vector<std::int32_t> CellGrid::curve() const {
+  std::vector<std::pair<std::uint64_t, std::int32_t>> code(static_cast<std::size_t>(cells()));
+  for (int c = 0; c < cells(); ++c) {
+    const auto k = coords(c);
+    code[c] = {spread(k[0]) | spread(k[1]) << 1 | spread(k[2]) << 2, c};
+  }
+  std::sort(code.begin(), code.end());
+  std::vector<std::int32_t> order;
+  order.reserve(code.size());
+  for (const auto& [key, c] : code) order.push_back(c);
+  return order;
+}
+
+void CellGrid::renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to) {
+  for (std::size_t c = 0; c < size_.size(); ++c)
+    for (int s = 0; s < size_[c]; ++s) {
+      std::int32_t& m = member_[c * capacity_ + s];
+      m = to[m];
+    }
+  std::vector<std::int32_t> slot(order.size()), cell(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    slot[k] = slot_[order[k]];
+    cell[k] = cell_[order[k]];
+  }
+  slot_ = std::move(slot);
+  cell_ = std::move(cell);
+}
+
 void CellGrid::set_slide(double lo, double hi) {
   if (!periodic_[2] || !(hi >= lo)) throw std::invalid_argument("a sliding z side must be periodic, with lo <= hi");
   const int columns = 4 + static_cast<int>(std::ceil((hi - lo) / width_[0]));

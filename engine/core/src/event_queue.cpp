@@ -18,9 +18,12 @@ constexpr std::size_t kSample = 512;
 
 void EventQueue::reset(int particles) { rebuild(std::vector<Event>(static_cast<std::size_t>(particles))); }
 
-void EventQueue::rebuild(std::vector<Event> events) {
-  events_ = std::move(events);
+void EventQueue::rebuild(std::vector<Event> events, std::vector<std::int32_t> keys) {
+  events_.assign(events.begin(), events.end());
   const int n = static_cast<int>(events_.size());
+  key_ = std::move(keys);
+  if (key_.empty())
+    for (int i = 0; i < n; ++i) key_.push_back(i);
   // One bucket per particle: a window then holds about kPerBucket x N events.
   buckets_ = std::max(n, 1);
   link_.assign(static_cast<std::size_t>(n), Link{-1, -1, 0, 0});
@@ -33,8 +36,8 @@ void EventQueue::rebuild(std::vector<Event> events) {
 }
 
 std::size_t EventQueue::bytes() const {
-  return sizeof(Event) * events_.capacity() + sizeof(Link) * link_.capacity() + sizeof(std::int32_t) * head_.capacity() +
-         sizeof(Slot) * heap_.capacity() + sizeof(double) * scratch_.capacity();
+  return sizeof(Event) * events_.capacity() + sizeof(std::int32_t) * key_.capacity() + sizeof(Link) * link_.capacity() +
+         sizeof(std::int32_t) * head_.capacity() + sizeof(Slot) * heap_.capacity() + sizeof(double) * scratch_.capacity();
 }
 
 void EventQueue::set(int i, const Event& e) {
@@ -44,7 +47,7 @@ void EventQueue::set(int i, const Event& e) {
   const Link& l = link_[i];
   if (l.bucket == kHeap) {
     if (to == kHeap) {  // stays in the heap: move it up or down
-      const Slot s{e.time, i};
+      const Slot s{e.time, i, key_[i]};
       if (before(s, heap_[l.pos])) sift_up(l.pos, s);
       else sift_down(l.pos, s);
     } else {  // the common case: the top particle's next event lies in a later bucket
@@ -78,8 +81,8 @@ void EventQueue::pop_list(int i) const {
 
 void EventQueue::push_heap(int i, double t) const {
   link_[i].bucket = kHeap;
-  heap_.push_back(Slot{t, i});
-  sift_up(static_cast<int>(heap_.size()) - 1, Slot{t, i});
+  heap_.push_back(Slot{t, i, key_[i]});
+  sift_up(static_cast<int>(heap_.size()) - 1, Slot{t, i, key_[i]});
 }
 
 void EventQueue::pop_heap(int i) const {

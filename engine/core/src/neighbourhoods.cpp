@@ -31,6 +31,20 @@ void Neighbourhoods::unlink(int i) {
   block(i)[0] = 0;
 }
 
+void Neighbourhoods::renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to) {
+  ParticleArray<Sphere> moved(sphere.size());
+  decltype(list_) list(list_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    moved[k] = sphere[order[k]];
+    const std::int32_t* from = block(order[k]);
+    std::int32_t* b = list.data() + k * stride_;
+    b[0] = from[0];
+    for (int e = 1; e <= from[0]; ++e) b[e] = Near::pack(to[Near::partner(from[e])], Near::image(from[e]));
+  }
+  sphere = std::move(moved);
+  list_ = std::move(list);
+}
+
 void Neighbourhoods::grow() {
   // A line at a time: memory per grain matters at large N.
   const int wider = stride_ + kSlots;

@@ -65,7 +65,7 @@ class IdleDetector {
   template <class Engine>
   std::string check(const Engine& engine) {
     if (!active_) return {};
-    if (engine.queue().event(engine.queue().top()).time == kNever) return "no event can happen any more";
+    if (engine.next_time() == kNever) return "no event can happen any more";
     if (engine.stats.collisions != collisions_) {
       collisions_ = engine.stats.collisions;
       events_ = engine.stats.events;

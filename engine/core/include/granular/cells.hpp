@@ -69,6 +69,11 @@ class CellGrid {
       for (const std::int32_t j : members(cells[k].cell)) f(j, cells[k].shift, cells[k].image);
   }
 
+  // The cells along a Morton (Z-order) curve: cells near each other on it are near in space.
+  std::vector<std::int32_t> curve() const;
+  // The particles stored again: the new k is the old order[k], old i the new to[i].
+  void renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to);
+
   // Memory of the grid's arrays. The order of a cell's members decides
   // nothing: neighbourhood lists break ties by index.
   std::size_t bytes() const {

@@ -10,6 +10,13 @@
 // velocities and counters, one cache line a particle, and writes the state
 // back when run() returns: between calls, state() is the truth.
 //
+// Where a particle is stored is the engine's own business: every few
+// events per particle it stores them again along a Morton curve of their
+// cells (reorder()), so particles near in space are near in memory. Ties
+// between equal times go to the lower grain id, never to a storage index,
+// so the storage order changes no result; everything the engine shows
+// (state(), events(), neighbourhoods(), the observers' contacts) is by id.
+//
 // `kSliding` compiles in Lees-Edwards images (homogeneous shear): the images
 // across z slide along x, so a pair seen through one moves apart at the
 // slide speed. Time is cut into epochs over which the slide moves by half a
@@ -45,6 +52,9 @@ struct EngineStats {
 
 enum class StopReason { Time, Collisions, Budget };
 
+// Events per particle between two reorderings of the storage.
+constexpr std::uint64_t kReorderEvents = 16;
+
 template <class Rule, class Observers = ObserverSet<>, bool kSliding = false>
 class Engine {
  public:
@@ -69,14 +79,19 @@ class Engine {
   double contact_distance() const { return sigma_ + growth_ * (now_ - sigma_time_); }
   const Geometry& geometry() const { return geometry_; }
   const State& state() const { return state_; }
-  const Neighbourhoods& neighbourhoods() const { return near_; }
-  const EventQueue& queue() const { return queue_; }
+  // By grain id, as a checkpoint stores them (copies: not for the event loop).
+  Neighbourhoods neighbourhoods() const;
+  std::vector<Event> events() const;
+  double next_time() const { return queue_.event(queue_.top()).time; }
   const Rule& rule() const { return rule_; }
   // Memory of the engine's own arrays (cells, lists, queue, flight records).
   std::size_t bytes() const {
     return cells_.bytes() + near_.bytes() + queue_.bytes() + sizeof(Flight) * flight_.size() +
-           sizeof(std::int32_t) * found_.size();
+           sizeof(std::int32_t) * (found_.size() + curve_.size());
   }
+  // Storage is renewed every `events_per_particle` x particles events (0: never, in id order);
+  // before start() or restore().
+  void set_reorder_period(std::uint64_t events_per_particle) { reorder_every_ = events_per_particle; }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events,
                std::int64_t epoch = 0);
@@ -101,16 +116,24 @@ class Engine {
     f.r += f.v * (now_ - f.t);
     f.t = now_;
   }
-  void load(int i) { flight_[i] = Flight{state_.r.col(i), state_.t[i], state_.v.col(i), state_.counter[i]}; }
+  // The grain id of the particle stored at i: the queue's tie key.
+  int id(int i) const { return queue_.key(i); }
+  void load(int i) {
+    const int k = id(i);
+    flight_[i] = Flight{state_.r.col(k), state_.t[k], state_.v.col(k), state_.counter[k]};
+  }
   void store() {
     for (int i = 0; i < state_.size(); ++i) {
       const Flight& f = flight_[i];
-      state_.r.col(i) = f.r;
-      state_.t[i] = f.t;
-      state_.v.col(i) = f.v;
-      state_.counter[i] = f.counter;
+      const int k = id(i);
+      state_.r.col(k) = f.r;
+      state_.t[k] = f.t;
+      state_.v.col(k) = f.v;
+      state_.counter[k] = f.counter;
     }
   }
+  // Stores the particles again, grains then walls, each along curve_.
+  void reorder();
   // Rebuilds cells, lists and (if given) the queue from the neighbourhoods' spheres.
   void rebuild(std::vector<Event> events);
   StopReason process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events);
@@ -137,10 +160,10 @@ class Engine {
   bool keeps_last_collision() const { return tc_.has_value() || Observers::reads_last_collision; }
   // After the observers saw the collision.
   void note_collision(int a) {
-    if (keeps_last_) state_.last_collision[a] = now_;
+    if (keeps_last_) state_.last_collision[id(a)] = now_;
     ++flight_[a].counter;
   }
-  bool tc_elastic(int a) const { return tc_ && now_ - state_.last_collision[a] < *tc_; }
+  bool tc_elastic(int a) const { return tc_ && now_ - state_.last_collision[id(a)] < *tc_; }
 
   Geometry geometry_;
   State& state_;
@@ -150,9 +173,11 @@ class Engine {
   CellGrid cells_;
   Neighbourhoods near_;
   EventQueue queue_;
-  std::vector<Flight> flight_;
+  ParticleArray<Flight> flight_;
   std::vector<std::int32_t> found_;  // link_near's candidates (list entries): at most every particle
   std::vector<std::int32_t> boundary_;  // Lees-Edwards: next_epoch's particles
+  std::vector<std::int32_t> curve_;  // the cells in Morton order
+  std::uint64_t reorder_every_ = kReorderEvents, next_reorder_ = 0;
   std::array<Vec3, 27> image_shift_;  // by image code: the box shift of that image (at the epoch's start)
   std::array<Vec3, 27> image_velocity_;  // Lees-Edwards, by image code: how fast that image moves
   std::int64_t epoch_ = 0;
@@ -178,6 +203,7 @@ Engine<Rule, Observers, kSliding>::Engine(const Geometry& geometry, State& state
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
   found_.resize(static_cast<std::size_t>(state_.size()));
+  curve_ = cells_.curve();
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
       for (int sx = -1; sx <= 1; ++sx) {
@@ -226,7 +252,7 @@ void Engine<Rule, Observers, kSliding>::next_epoch() {
 template <class Rule, class Observers, bool kSliding>
 void Engine<Rule, Observers, kSliding>::wrap_sliding(int i) {
   Flight& f = flight_[i];
-  if (geometry_.wrap_sliding(f.r, f.v, state_.image.col(i), slide_offset())) ++f.counter;
+  if (geometry_.wrap_sliding(f.r, f.v, state_.image.col(id(i)), slide_offset())) ++f.counter;
 }
 
 template <class Rule, class Observers, bool kSliding>
@@ -238,6 +264,7 @@ void Engine<Rule, Observers, kSliding>::set_growth(double sigma, double rate) {
 
 template <class Rule, class Observers, bool kSliding>
 void Engine<Rule, Observers, kSliding>::start(double T) {
+  queue_.reset(state_.size());  // stored by id until reorder() below
   now_ = T;
   sigma_time_ = T;
   if constexpr (kSliding) set_epoch(static_cast<std::int64_t>(std::floor(T / epoch_length_)));
@@ -252,6 +279,7 @@ void Engine<Rule, Observers, kSliding>::start(double T) {
   for (int i = 0; i < state_.size(); ++i) load(i);
   rebuild({});
   for (int i = 0; i < state_.size(); ++i) predict(i);
+  if (reorder_every_ > 0) reorder();
 }
 
 template <class Rule, class Observers, bool kSliding>
@@ -263,9 +291,59 @@ void Engine<Rule, Observers, kSliding>::restore(double now, const Eigen::Matrix3
       throw std::invalid_argument("the epoch does not hold the time");
     set_epoch(epoch);
   }
+  queue_.reset(state_.size());  // stored by id until reorder() below
   for (int i = 0; i < state_.size(); ++i) load(i);
   for (int i = 0; i < state_.size(); ++i) near_.sphere[i] = Sphere{centre.col(i), reach[i]};
   rebuild(std::move(events));
+  if (reorder_every_ > 0) reorder();
+}
+
+template <class Rule, class Observers, bool kSliding>
+void Engine<Rule, Observers, kSliding>::reorder() {
+  const int n = state_.size();
+  std::vector<std::int32_t> order, to(static_cast<std::size_t>(n)), keys(static_cast<std::size_t>(n));
+  order.reserve(static_cast<std::size_t>(n));
+  for (const bool walls : {false, true})
+    for (const std::int32_t c : curve_)
+      for (const std::int32_t i : cells_.members(c))
+        if (state_.is_wall(i) == walls) order.push_back(i);
+  for (int k = 0; k < n; ++k) to[order[k]] = k;
+  ParticleArray<Flight> flight(flight_.size());
+  std::vector<Event> events(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    flight[k] = flight_[order[k]];
+    keys[k] = id(order[k]);
+    events[k] = queue_.event(order[k]);
+    if (events[k].kind == EventKind::Pair) events[k].partner = to[events[k].partner];
+  }
+  flight_ = std::move(flight);
+  near_.renumber(order, to);
+  cells_.renumber(order, to);
+  queue_.rebuild(std::move(events), std::move(keys));
+  next_reorder_ = stats.events + reorder_every_ * static_cast<std::uint64_t>(n);
+}
+
+template <class Rule, class Observers, bool kSliding>
+Neighbourhoods Engine<Rule, Observers, kSliding>::neighbourhoods() const {
+  std::vector<std::int32_t> order(flight_.size()), to(flight_.size());
+  for (int i = 0; i < state_.size(); ++i) {
+    order[id(i)] = i;
+    to[i] = id(i);
+  }
+  Neighbourhoods near = near_;
+  near.renumber(order, to);
+  return near;
+}
+
+template <class Rule, class Observers, bool kSliding>
+std::vector<Event> Engine<Rule, Observers, kSliding>::events() const {
+  std::vector<Event> events(flight_.size());
+  for (int i = 0; i < state_.size(); ++i) {
+    Event e = queue_.event(i);
+    if (e.kind == EventKind::Pair) e.partner = id(e.partner);
+    events[id(i)] = e;
+  }
+  return events;
 }
 
 template <class Rule, class Observers, bool kSliding>
@@ -316,7 +394,7 @@ template <class Rule, class Observers, bool kSliding>
 void Engine<Rule, Observers, kSliding>::renew(int i) {
   sync(i);
   if constexpr (kSliding) wrap_sliding(i);
-  else geometry_.wrap(flight_[i].r, state_.image.col(i));
+  else geometry_.wrap(flight_[i].r, state_.image.col(id(i)));
   near_.unlink(i);
   near_.sphere[i] = Sphere{flight_[i].r, 0.5 * (contact_distance() + skin_)};
   cells_.move(i, cells_.locate(flight_[i].r));
@@ -329,7 +407,7 @@ void Engine<Rule, Observers, kSliding>::rescale(double factor) {
   for (int i = 0; i < state_.size(); ++i) sync(i);  // predict() reads positions at now()
   for (int i = 0; i < state_.grains; ++i) {
     flight_[i].v *= factor;
-    if constexpr (Rule::has_spin) state_.w.col(i) *= factor;
+    if constexpr (Rule::has_spin) state_.w.col(id(i)) *= factor;
     ++flight_[i].counter;
   }
   store();
@@ -378,7 +456,7 @@ void Engine<Rule, Observers, kSliding>::predict(int i) {
     }
     // Ties go to the lower index, so the order of a list never matters.
     // Field by field: a pair leaves `side` as it was, one store less on the hottest path.
-    if (t < best.time || (t == best.time && best.kind == EventKind::Pair && j < best.partner)) {
+    if (t < best.time || (t == best.time && best.kind == EventKind::Pair && id(j) < id(best.partner))) {
       best.time = t;
       best.partner = j;
       best.partner_counter = f.counter;
@@ -394,6 +472,7 @@ StopReason Engine<Rule, Observers, kSliding>::process_events(double until, std::
   keeps_last_ = keeps_last_collision();
   for (std::uint64_t n = 0; n < max_events; ++n) {
     if (stats.collisions >= max_collisions) return StopReason::Collisions;
+    if (reorder_every_ > 0 && stats.events >= next_reorder_) reorder();
     const int i = queue_.top();
     const Event e = queue_.event(i);
     if constexpr (kSliding) {
@@ -465,8 +544,9 @@ void Engine<Rule, Observers, kSliding>::collide(int a, int b) {
   }
   dr = geometry_.minimum_image(dr);
   const Vec3 n = dr.normalized();
+  const int ia = id(a), ib = id(b);
   if constexpr (Rule::has_spin) {
-    const Vec3 spins = wall ? Vec3(state_.w.col(a)) : Vec3(state_.w.col(a) + state_.w.col(b));
+    const Vec3 spins = wall ? Vec3(state_.w.col(ia)) : Vec3(state_.w.col(ia) + state_.w.col(ib));
     g -= 0.5 * state_.diameter * spins.cross(n);
   }
   const bool elastic = tc_elastic(a) || (!wall && tc_elastic(b));
@@ -475,10 +555,10 @@ void Engine<Rule, Observers, kSliding>::collide(int a, int b) {
   if (!wall) fb.v -= dp;
   if constexpr (Rule::has_spin) {
     const Vec3 dw = spin_change(n, dp, state_.diameter);
-    state_.w.col(a) += dw;
-    if (!wall) state_.w.col(b) += dw;
+    state_.w.col(ia) += dw;
+    if (!wall) state_.w.col(ib) += dw;
   }
-  const Contact<Rule::has_spin> contact{now_, a, b, dr, n, g, dp, state_};
+  const Contact<Rule::has_spin> contact{now_, ia, ib, dr, n, g, dp, state_};
   if (wall) observers.on_wall(contact);
   else observers.on_pair(contact);
   ++stats.collisions;
@@ -491,11 +571,12 @@ void Engine<Rule, Observers, kSliding>::hit_plane(int a, int side) {
   const Vec3 n = side == 0 ? Vec3::UnitZ() : Vec3(-Vec3::UnitZ());
   Flight& f = flight_[a];
   Vec3 g = f.v - geometry_.wall_velocity[side];
-  if constexpr (Rule::has_spin) g -= 0.5 * state_.diameter * Vec3(state_.w.col(a)).cross(n);
+  const int ia = id(a);
+  if constexpr (Rule::has_spin) g -= 0.5 * state_.diameter * Vec3(state_.w.col(ia)).cross(n);
   const Vec3 dp = rule_.impulse(n, g, 1.0, 0.0, tc_elastic(a));
   f.v += dp;
-  if constexpr (Rule::has_spin) state_.w.col(a) += spin_change(n, dp, state_.diameter);
-  observers.on_plane(PlaneContact<Rule::has_spin>{{now_, a, -1, Vec3::Zero(), n, g, dp, state_}, side});
+  if constexpr (Rule::has_spin) state_.w.col(ia) += spin_change(n, dp, state_.diameter);
+  observers.on_plane(PlaneContact<Rule::has_spin>{{now_, ia, -1, Vec3::Zero(), n, g, dp, state_}, side});
   ++stats.collisions;
   note_collision(a);
 }

@@ -7,14 +7,18 @@
 // pop instead of a sift through log N levels of a heap over all particles.
 // docs/REFERENCES.md, "Calendar queue".
 //
-// The order is exactly that of a heap over (time, particle index): ties go
-// to the lower index, so the order of events never depends on the queue's
-// layout (bit-identical resume). A bucket holds a range of times, so equal
-// times always share a bucket and meet in the heap.
+// The order is exactly that of a heap over (time, key): ties go to the
+// lower key, so the order of events never depends on the queue's layout
+// (bit-identical resume). A particle's key is its index unless rebuild() is
+// given others: the engine's are grain ids, so where it stores a grain
+// decides nothing. A bucket holds a range of times, so equal times always
+// share a bucket and meet in the heap.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#include "granular/cache_line.hpp"
 
 namespace granular {
 
@@ -40,17 +44,19 @@ class EventQueue {
     return heap_.empty() ? 0 : heap_[0].particle;
   }
   const Event& event(int i) const { return events_[i]; }
-  const std::vector<Event>& events() const { return events_; }
+  const ParticleArray<Event>& events() const { return events_; }
   void set(int i, const Event& e);
-  // Rebuilds the queue from events, as after loading a checkpoint.
-  void rebuild(std::vector<Event> events);
+  // Rebuilds the queue from events, as after loading a checkpoint; the
+  // particles' tie keys are `keys`, or their indices when it is empty.
+  void rebuild(std::vector<Event> events, std::vector<std::int32_t> keys = {});
+  std::int32_t key(int i) const { return key_[i]; }
   // Memory of the queue's arrays.
   std::size_t bytes() const;
 
  private:
   struct Slot {
     double time;
-    std::int32_t particle;
+    std::int32_t particle, key;  // the key fills what was padding
   };
   // Where a particle's event waits: a bucket's (or the overflow's) doubly
   // linked list, or the heap at `pos`. One 16-byte record per particle.
@@ -58,9 +64,7 @@ class EventQueue {
     std::int32_t next, prev, bucket, pos;
   };
   static constexpr std::int32_t kHeap = -1;
-  static bool before(const Slot& a, const Slot& b) {
-    return a.time < b.time || (a.time == b.time && a.particle < b.particle);
-  }
+  static bool before(const Slot& a, const Slot& b) { return a.time < b.time || (a.time == b.time && a.key < b.key); }
   // The bucket an event at time t belongs in: kHeap up to the current
   // bucket (earlier times included), buckets_ (the overflow) at and beyond
   // the window's end. Monotone in t, so every event outside the heap is
@@ -85,10 +89,11 @@ class EventQueue {
   bool lay_window() const;
   void clear_window() const;
 
-  std::vector<Event> events_;
+  ParticleArray<Event> events_;
+  std::vector<std::int32_t> key_;  // per particle: its place among equal times
   // The layout below changes in top() (settle), not the order it reports.
-  mutable std::vector<Link> link_;
-  mutable std::vector<std::int32_t> head_;  // buckets_ + 1 heads; the last one is the overflow
+  mutable ParticleArray<Link> link_;
+  mutable ParticleArray<std::int32_t> head_;  // buckets_ + 1 heads; the last one is the overflow
   mutable std::vector<Slot> heap_;  // every event of the buckets up to cur_
   mutable std::vector<double> scratch_;  // lay_window's offsets
   std::int32_t buckets_ = 0;

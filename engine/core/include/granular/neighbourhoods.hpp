@@ -50,7 +50,7 @@ class Neighbourhoods {
   void reset(int particles);
   void clear_lists();
 
-  std::vector<Sphere> sphere;
+  ParticleArray<Sphere> sphere;
   Eigen::Matrix3Xd centres() const;
   Eigen::VectorXd reaches() const;
 
@@ -65,6 +65,8 @@ class Neighbourhoods {
   }
   // Takes i out of every list, its own included.
   void unlink(int i);
+  // The particles stored again: the new k is the old order[k], old i the new to[i].
+  void renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to);
   std::size_t bytes() const;
 
  private:
@@ -85,7 +87,7 @@ class Neighbourhoods {
   void grow();
 
   int stride_ = 0;  // slots per list: its length and stride_ - 1 entries
-  std::vector<std::int32_t, CacheLineAllocator<std::int32_t>> list_;
+  ParticleArray<std::int32_t> list_;
 };
 
 }  // namespace granular

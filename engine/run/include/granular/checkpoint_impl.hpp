@@ -26,7 +26,7 @@ void save_checkpoint(const std::string& path, const std::string& scene_json,
     h5::write_attr(f, "/checkpoint", "cpu_seconds", cpu_seconds);
     save_state(f, engine.state());
     save_neighbourhoods(f, engine.neighbourhoods());
-    save_events(f, engine.queue().events());
+    save_events(f, engine.events());
     EngineStats::fields(engine.stats, FieldWriter{f, kEngineGroup});
     save_observers(f, engine.observers);
     recorder.save(f, "/checkpoint/recorder");
