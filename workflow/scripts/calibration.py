@@ -143,7 +143,7 @@ def fit_run(run, fit, claim, summaries):
         notes.append(f"{measure} is within the tolerance of {claim['id']} over phi {iv[0]:g} to {iv[1]:g}: "
                      f"flat there; the first crossing from below is taken")
     for end, edge in ((iv[0], phis[0]), (iv[1], phis[-1])):
-        if abs(end - edge) < 1e-9:
+        if iv[1] > iv[0] and abs(end - edge) < 1e-9:
             notes.append(f"the interval reaches the scan's end at phi {edge:g}: it may extend beyond it")
     record = {"phi": round(phi, 4), "interval": iv, "fitted_to": [claim["id"]], "from": run,
               "reached": found is not None,

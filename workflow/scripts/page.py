@@ -281,7 +281,7 @@ def calibration_table(calibration):
         checks = "; ".join(f"{k} {fmt(v['value'])}" for k, v in r.get("check", {}).items())
         rows.append([run, fmt(r["phi"], 4), f"{fmt(r['interval'][0], 4)} to {fmt(r['interval'][1], 4)}", r["from"],
                      ", ".join(r["fitted_to"]), "" if r["from"] != run else ("yes" if r.get("reached") else "no"),
-                     checks, " ".join(r.get("notes", []))])
+                     checks, "; ".join(r.get("notes", []))])
     return ["run", "phi", "interval", "from", "fitted to", "reached", "checks (not fitted)", "notes"], rows
 
 
