@@ -89,7 +89,7 @@ calibration:
       B: {claim: meanP_B, solid_fraction: [0.35, 0.36, 0.37, 0.38, 0.39, 0.4], check: [mean_free_time]}
       E:
         claim: meanP_E
-        solid_fraction: [0.46, 0.47, 0.48, 0.49, 0.5, 0.51]
+        solid_fraction: [0.44, 0.45, 0.46, 0.47, 0.48, 0.49, 0.5, 0.51]
         order: true
         check: [crystalline_fraction, crystal_z_min, crystal_z_max]
       F: {claim: meanP_F, solid_fraction: [0.55, 0.56, 0.565, 0.57, 0.575]}

@@ -186,7 +186,9 @@ def judged(rows, fitted=()):
 
 
 def _value_cell(r):
-    if r["seeds"] <= 1:
+    if r["seeds"] == 0:
+        return "not measured"
+    if r["seeds"] == 1:
         return f"{fmt(r['ours'])} (one seed)"
     return f"{fmt(r['ours'])} ({r['seeds']} seeds: {fmt(r['spread'][0])} to {fmt(r['spread'][1])})"
 
