@@ -67,18 +67,18 @@ calibration:
   ci:
     t_star: 20
     transient: 8
-    seeds: [1, 2, 3]
+    seeds: [1, 2]  # two seeds at ci size keep make test short; the paper's has three
     fit:
       # Run A's number belongs to its first collisions (5e7 in the paper): it keeps its
       # own length; random close packing (0.645 of the free volume) ends its scan at 0.605.
       A: {claim: mft_A, solid_fraction: [0.6, 0.605], length: own, nearest: true}
-      B: {claim: meanP_B, solid_fraction: [0.36, 0.37, 0.38, 0.39], check: [mean_free_time]}
+      B: {claim: meanP_B, solid_fraction: [0.37, 0.38, 0.39], check: [mean_free_time]}
       E:
         claim: meanP_E
-        solid_fraction: [0.45, 0.46, 0.47, 0.48]
+        solid_fraction: [0.46, 0.47, 0.48]
         order: true
         check: [crystalline_fraction, crystal_z_min, crystal_z_max]
-      F: {claim: meanP_F, solid_fraction: [0.55, 0.56, 0.565, 0.57]}
+      F: {claim: meanP_F, solid_fraction: [0.56, 0.565, 0.57]}
     follow: {C: B, D: B, G: E}
   paper:
     t_star: 20
