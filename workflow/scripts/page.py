@@ -194,7 +194,7 @@ def _value_cell(r):
 
 
 def _verdict_cell(r, fitted=False):
-    word = FITTED if fitted else r["verdict"]
+    word = _verdict_text(r, fitted)
     how = "the calibration was fitted to it: not evidence" if fitted else r["how"]
     return Raw(f"<b>{esc(word)}</b>: {esc(how)}")
 
