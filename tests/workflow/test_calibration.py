@@ -21,10 +21,10 @@ SCRIPT = os.path.join(ROOT, "workflow", "scripts", "calibration.py")
 PY = "/usr/bin/python3"
 
 
-def _summary(run, phi, seed, p_star=None, mft=None):
+def _summary(run, phi, seed, p_star=None, mft=None, drift=None):
     return {"name": cpts.name(run, phi, seed), "seed": seed, "solid_fraction": phi, "t_star": 20.0,
             "collisions": 1000, "P_star": {"mean": p_star if p_star is not None else float("nan")},
-            "mean_free_time": mft}
+            "mean_free_time": mft, "P_star_drift": drift}
 
 
 def _spec(follow=None, **fit):
@@ -69,6 +69,19 @@ def test_crossing_and_interval_of_a_known_curve():
         assert out[run]["phi"] == out[source]["phi"] and out[run]["from"] == source
         assert out[run]["fitted_to"] == out[source]["fitted_to"]
     assert list(out) == RUNS
+
+
+def test_a_mean_that_drifts_within_the_window_is_called_not_steady():
+    """Run F's P* fell 5 to 16 % from t* 8-14 to 14-20 at the paper's size: half the 10 % tolerance is
+    the line; a steady B (drift 2 %) gets no note, and the drift is recorded either way."""
+    def b(drift):
+        return [_summary("B", phi, seed, _linear_b(phi, seed), drift=drift)
+                for phi in (0.36, 0.37, 0.38, 0.39) for seed in (1, 2)]
+    steady, drifting = _fits(b(-0.02) + _others())["B"], _fits(b(-0.06) + _others())["B"]
+    assert steady["steady"]["value"] == pytest.approx(-0.02) and not any("steady" in n for n in steady["notes"])
+    assert drifting["steady"]["value"] == pytest.approx(-0.06)
+    assert any(n.startswith("not steady: mean P* moved by -6 %") for n in drifting["notes"])
+    assert drifting["phi"] == steady["phi"]  # reported, never fitted
 
 
 def test_a_scan_that_never_reaches_the_number_takes_its_nearest_point_only_when_told():

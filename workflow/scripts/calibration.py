@@ -32,6 +32,7 @@ FLAT = 0.03  # an interval wider than this: the observable is flat within the to
 OBSERVABLES = {
     "mean_pstar": lambda s: s["P_star"]["mean"],
     "mean_free_time": lambda s: s.get("mean_free_time"),
+    "pstar_drift": lambda s: s.get("P_star_drift"),
     "crystalline_fraction": lambda s: s.get("crystalline_fraction"),
     "crystal_z_min": lambda s: s.get("crystal_z_min"),
     "crystal_z_max": lambda s: s.get("crystal_z_max"),
@@ -151,6 +152,8 @@ def fit_run(run, fit, claim, summaries):
               "bracket": list(bracket), "notes": notes, "points": sorted(points, key=lambda p: (p["phi"], p["seed"])),
               "scan": {"phi": phis.tolist(), "mean": mean.tolist(), "min": lo.tolist(), "max": hi.tolist()}}
     record["check"] = checks(fit.get("check", []), summaries, phi)
+    if measure == "mean_pstar":
+        notes += steadiness(record, summaries, phi, target, tol_band)
     # Further stretches that also give the paper's number (a curve that falls back, as run E's where
     # it crystallises): reported with the checks at their middle, never chosen.
     record["other_intervals"] = [{"interval": o, "check": checks(fit.get("check", []), summaries, sum(o) / 2)}
@@ -158,6 +161,19 @@ def fit_run(run, fit, claim, summaries):
     for o in others:
         notes.append(f"phi {o[0]:g} to {o[1]:g} gives the paper's number too (not chosen: the first crossing is)")
     return record
+
+
+def steadiness(record, summaries, phi, target, tol_band):
+    """The drift of mean P* between the halves of the averaging window at phi (seeds' mean, interpolated):
+    a drift above half the claim's tolerance says the calibration runs are too short for a steady mean."""
+    drift = checks(["pstar_drift"], summaries, phi)["pstar_drift"]
+    record["steady"] = drift
+    tol = 0.5 * (tol_band[1] - tol_band[0]) / target
+    if drift["value"] is None or abs(drift["value"]) <= 0.5 * tol:
+        return []
+    return [f"not steady: mean P* moved by {100 * drift['value']:+.0f} % from the first half of the averaging "
+            f"window to the second (seeds {100 * drift['min']:+.0f} to {100 * drift['max']:+.0f} %), over half "
+            f"the tolerance ({100 * tol:.0f} %): longer calibration runs would move phi"]
 
 
 def checks(names, summaries, phi):

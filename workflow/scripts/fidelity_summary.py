@@ -71,6 +71,9 @@ def couette(f, sc, out, order):
     t, p = h5run.stress(f, "mean")
     m = t >= w
     out["P_star"] = _mean(p[m])
+    # Steady or not: the change of the mean P* from the window's first half to its second, over the mean.
+    half = 0.5 * (w + _reached(f, sc))
+    out["P_star_drift"] = float((p[t >= half].mean() - p[m & (t < half)].mean()) / p[m].mean())
     sigma_gamma = h5run.diameter(f) * h5run.shear_rate(sc)
     T = h5run.observable(f, "temperature")[1]
     out["T_star"] = _mean(T[m] / sigma_gamma**2)
