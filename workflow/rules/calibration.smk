@@ -63,10 +63,6 @@ rule calibrated_scene:
     wildcard_constraints:
         twin="|".join(TWINS) or "no-twin",
         run="|".join(RUNS),
-    run:
-        with open(input.base) as f:
-            scene = json.load(f)
-        with open(input.calibration) as f:
-            scene["grains"]["solid_fraction"] = json.load(f)["runs"][wildcards.run]["phi"]
-        with open(output[0], "w") as f:
-            json.dump(scene, f, indent=1)
+    shell:
+        f"{PY} {SCRIPTS}/scene_edit.py {{output}} --base {{input.base}} "
+        "--take grains.solid_fraction={input.calibration}:runs.{wildcards.run}.phi"

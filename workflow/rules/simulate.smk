@@ -16,12 +16,10 @@ rule seed_scene:
         lambda wc: scene_file(wc.profile, wc.run.split(SEED_MARK)[0]),
     output:
         f"{RES}/{{profile}}/seeds/{{run}}.json",
-    run:
-        with open(input[0]) as f:
-            scene = json.load(f)
-        scene["seed"] = int(wildcards.run.split(SEED_MARK)[1])
-        with open(output[0], "w") as f:
-            json.dump(scene, f, indent=1)
+    params:
+        seed=lambda wc: int(wc.run.split(SEED_MARK)[1]),
+    shell:
+        f"{PY} {SCRIPTS}/scene_edit.py {{output}} --base {{input}} --set seed={{params.seed}}"
 
 
 def _paper(wildcards):

@@ -36,9 +36,8 @@ rule study_scene:
         f"{RES}/{{profile}}/{{study}}/{{point}}/scene.json",
     params:
         scene=lambda wc: json.dumps(study_point(wc), sort_keys=True),
-    run:
-        with open(output[0], "w") as f:
-            json.dump(study_point(wildcards), f, indent=1)
+    shell:
+        f"{PY} {SCRIPTS}/scene_edit.py {{output}} --scene {{params.scene:q}}"
 
 
 rule study_initialise:
