@@ -1,6 +1,6 @@
 // engine-bench: collisions per CPU-second of the event loop, median of
 // repeated runs, for elastic periodic gases and a rough Walton gas, and the
-// memory per grain of the engine's arrays.
+// memory per grain of the state and the engine's arrays (part by part on stderr).
 //   engine-bench [--n N] [--phi PHI] [--rule smooth|walton] [--observers all|none] [--collisions C] [--repeats R]
 //                [--reorder P] [--scaling]
 // The observers are, by default, all a gas's collisions can feed (counts,
@@ -71,16 +71,32 @@ double rate_once(const World& packed, Rule rule, const Options& o, std::size_t& 
   seconds += cpu;
   CALLGRIND_STOP_INSTRUMENTATION;
   const State& s = w.state;
-  bytes = sizeof(double) * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
-          sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size() + engine.bytes();
+  const double d = sizeof(double), grains = s.grains;
+  const double state = d * (s.r.size() + s.v.size() + s.w.size() + s.t.size() + s.last_collision.size()) +
+                       sizeof(std::int32_t) * s.image.size() + sizeof(std::uint32_t) * s.counter.size();
+  const EngineBytes part = engine.bytes_by_part();
+  bytes = static_cast<std::size_t>(state) + part.total();
   const double per = 1.0 / double(engine.stats.collisions - c0);
-  std::size_t partners = 0;
+  std::size_t partners = 0, longest = 0;
   const Neighbourhoods near = engine.neighbourhoods();
-  for (int i = 0; i < s.size(); ++i) partners += near.of(i).size();
+  for (int i = 0; i < s.size(); ++i) {
+    partners += near.of(i).size();
+    longest = std::max(longest, near.of(i).size());
+  }
   std::fprintf(stderr, "  per collision: %.3f events, %.3f neighbourhood updates, %.3f stale; %.1f partners a list\n",
                per * double(engine.stats.events - s0.events),
                per * double(engine.stats.neighbourhood_updates - s0.neighbourhood_updates),
                per * double(engine.stats.stale - s0.stale), double(partners) / s.size());
+  const double spheres = sizeof(Sphere) * near.sphere.size();
+  std::fprintf(stderr,
+               "  bytes a grain: state %.1f (r, v, t %.0f; counter %.0f; image %.0f; last collision %.0f; spin %.0f),"
+               " cells %.1f, spheres %.1f, lists %.1f (%.2f %% of them spilled, longest %zu), queue %.1f,"
+               " flights %.1f, scratch %.1f\n",
+               state / grains, d * (s.r.size() + s.v.size() + s.t.size()) / grains,
+               sizeof(std::uint32_t) * s.counter.size() / grains, sizeof(std::int32_t) * s.image.size() / grains,
+               d * s.last_collision.size() / grains, d * s.w.size() / grains, part.cells / grains, spheres / grains,
+               (part.neighbourhoods - spheres) / grains, 100.0 * near.long_lists() / s.size(), longest,
+               part.queue / grains, part.flights / grains, part.scratch / grains);
   return (engine.stats.collisions - c0) / cpu;
 }
 

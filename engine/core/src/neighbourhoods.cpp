@@ -6,60 +6,114 @@ namespace granular {
 
 void Neighbourhoods::reset(int particles) {
   sphere.assign(static_cast<std::size_t>(particles), Sphere{Vec3::Zero(), 0.0});
-  // One line (15 entries), and more on demand: about eleven partners on average at phi 0.5
-  // with a 0.4 skin (0.95 grains a unit volume within 1.4 diameters), so the longest lists
-  // take a second line.
-  stride_ = kSlots;
-  list_.assign(static_cast<std::size_t>(particles) * stride_, 0);
+  // A line a list: about eleven partners on average at phi 0.5 with a 0.4 skin (0.95 grains a
+  // unit volume within 1.4 diameters), so only the longest lists spill; a chunk of two lines
+  // holds any of them, and all chunks widen if one list outgrows that.
+  list_.assign(static_cast<std::size_t>(particles) * kSlots, 0);
+  chunk_slots_ = 2 * kSlots;
+  spill_.clear();
+  free_ = -1;
 }
 
 void Neighbourhoods::clear_lists() {
-  for (std::size_t i = 0; i < sphere.size(); ++i) block(static_cast<int>(i))[0] = 0;
+  for (std::size_t i = 0; i < sphere.size(); ++i) line(static_cast<int>(i))[0] = 0;
+  spill_.clear();
+  free_ = -1;
+}
+
+std::int32_t Neighbourhoods::take_chunk() {
+  if (free_ >= 0) {
+    const std::int32_t c = free_;
+    free_ = chunk(c)[0];
+    return c;
+  }
+  const auto c = static_cast<std::int32_t>(spill_.size() / static_cast<std::size_t>(chunk_slots_));
+  spill_.resize(spill_.size() + static_cast<std::size_t>(chunk_slots_));
+  return c;
+}
+
+void Neighbourhoods::free_chunk(std::int32_t c) {
+  chunk(c)[0] = free_;
+  free_ = c;
+}
+
+void Neighbourhoods::push_long(int i, std::int32_t entry) {
+  std::int32_t* b = line(i);
+  if (b[0] == kInline) {  // the list leaves its line, whole
+    const std::int32_t c = take_chunk();
+    std::copy_n(b + 1, kInline, chunk(c));
+    b[1] = c;
+  } else if (b[0] == chunk_slots_) {
+    widen();
+  }
+  chunk(b[1])[b[0]++] = entry;
+}
+
+void Neighbourhoods::widen() {
+  // A line at a time, for every chunk: lists this long are rare.
+  const int wider = chunk_slots_ + kSlots;
+  const std::size_t chunks = spill_.size() / static_cast<std::size_t>(chunk_slots_);
+  decltype(spill_) spill(chunks * wider, 0);
+  for (std::size_t c = 0; c < chunks; ++c)
+    std::copy_n(spill_.data() + c * chunk_slots_, chunk_slots_, spill.data() + c * wider);
+  spill_ = std::move(spill);
+  chunk_slots_ = wider;
 }
 
 void Neighbourhoods::unlink(int i) {
   for (const std::int32_t entry : of(i)) {
-    std::int32_t* b = block(Near::partner(entry));
-    std::int32_t* last = b + b[0];
-    for (std::int32_t* p = b + 1; p <= last; ++p)
+    const int j = Near::partner(entry);
+    std::int32_t* b = line(j);
+    std::int32_t* first = entries(j);
+    std::int32_t* last = first + b[0] - 1;
+    for (std::int32_t* p = first; p <= last; ++p)
       if (Near::partner(*p) == i) {
         *p = *last;  // order is irrelevant: swap with the last and shorten
-        --b[0];
+        if (--b[0] == kInline) {  // short again: back into its line
+          const std::int32_t c = b[1];
+          std::copy_n(chunk(c), kInline, b + 1);
+          free_chunk(c);
+        }
         break;
       }
   }
-  block(i)[0] = 0;
+  std::int32_t* own = line(i);
+  if (own[0] > kInline) free_chunk(own[1]);
+  own[0] = 0;
 }
 
 void Neighbourhoods::renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to) {
   ParticleArray<Sphere> moved(sphere.size());
   decltype(list_) list(list_.size());
+  decltype(spill_) spill;
+  spill.reserve(long_lists() * static_cast<std::size_t>(chunk_slots_));
   for (std::size_t k = 0; k < order.size(); ++k) {
     moved[k] = sphere[order[k]];
-    const std::int32_t* from = block(order[k]);
-    std::int32_t* b = list.data() + k * stride_;
-    b[0] = from[0];
-    for (int e = 1; e <= from[0]; ++e) b[e] = Near::pack(to[Near::partner(from[e])], Near::image(from[e]));
+    const std::span<const std::int32_t> from = of(order[k]);
+    std::int32_t* b = list.data() + k * kSlots;
+    b[0] = static_cast<std::int32_t>(from.size());
+    std::int32_t* out = b + 1;
+    if (from.size() > kInline) {  // chunks in the new storage order
+      b[1] = static_cast<std::int32_t>(spill.size() / static_cast<std::size_t>(chunk_slots_));
+      spill.resize(spill.size() + static_cast<std::size_t>(chunk_slots_));
+      out = spill.data() + spill.size() - static_cast<std::size_t>(chunk_slots_);
+    }
+    for (const std::int32_t e : from) *out++ = Near::pack(to[Near::partner(e)], Near::image(e));
   }
   sphere = std::move(moved);
   list_ = std::move(list);
+  spill_ = std::move(spill);
+  free_ = -1;
 }
 
-void Neighbourhoods::grow() {
-  // A line at a time: memory per grain matters at large N.
-  const int wider = stride_ + kSlots;
-  const std::size_t n = list_.size() / static_cast<std::size_t>(stride_);
-  decltype(list_) list(n * wider, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t* from = block(static_cast<int>(i));
-    std::copy_n(from, 1 + from[0], list.data() + i * wider);
-  }
-  list_ = std::move(list);
-  stride_ = wider;
+std::size_t Neighbourhoods::long_lists() const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < sphere.size(); ++i) n += line(static_cast<int>(i))[0] > kInline;
+  return n;
 }
 
 std::size_t Neighbourhoods::bytes() const {
-  return sizeof(Sphere) * sphere.size() + sizeof(std::int32_t) * list_.size();
+  return sizeof(Sphere) * sphere.size() + sizeof(std::int32_t) * (list_.size() + spill_.capacity());
 }
 
 Eigen::Matrix3Xd Neighbourhoods::centres() const {

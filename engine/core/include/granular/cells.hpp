@@ -22,6 +22,7 @@ class CellGrid {
   int count(int d) const { return n_[d]; }
   int cells() const { return n_[0] * n_[1] * n_[2]; }
   int cell_of(int i) const { return cell_[i]; }
+  int capacity() const { return capacity_; }  // slots a cell: the most members it has
   // The particles in cell c, in no particular order.
   std::span<const std::int32_t> members(int c) const {
     return {member_.data() + static_cast<std::size_t>(c) * capacity_, static_cast<std::size_t>(size_[c])};

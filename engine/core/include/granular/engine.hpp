@@ -50,6 +50,11 @@ struct EngineStats {
   }
 };
 
+struct EngineBytes {
+  std::size_t cells = 0, neighbourhoods = 0, queue = 0, flights = 0, scratch = 0;
+  std::size_t total() const { return cells + neighbourhoods + queue + flights + scratch; }
+};
+
 enum class StopReason { Time, Collisions, Budget };
 
 // Events per particle between two reorderings of the storage.
@@ -84,11 +89,12 @@ class Engine {
   std::vector<Event> events() const;
   double next_time() const { return queue_.event(queue_.top()).time; }
   const Rule& rule() const { return rule_; }
-  // Memory of the engine's own arrays (cells, lists, queue, flight records).
-  std::size_t bytes() const {
-    return cells_.bytes() + near_.bytes() + queue_.bytes() + sizeof(Flight) * flight_.size() +
-           sizeof(std::int32_t) * (found_.size() + curve_.size());
+  // Memory of the engine's own arrays (cells, lists, queue, flight records), by part and in all.
+  EngineBytes bytes_by_part() const {
+    return {cells_.bytes(), near_.bytes(), queue_.bytes(), sizeof(Flight) * flight_.size(),
+            sizeof(std::int32_t) * (found_.capacity() + boundary_.capacity() + curve_.capacity())};
   }
+  std::size_t bytes() const { return bytes_by_part().total(); }
   // Storage is renewed every `events_per_particle` x particles events (0: never, in id order);
   // before start() or restore().
   void set_reorder_period(std::uint64_t events_per_particle) { reorder_every_ = events_per_particle; }
@@ -174,7 +180,7 @@ class Engine {
   Neighbourhoods near_;
   EventQueue queue_;
   ParticleArray<Flight> flight_;
-  std::vector<std::int32_t> found_;  // link_near's candidates (list entries): at most every particle
+  std::vector<std::int32_t> found_;  // link_near's candidates (list entries): at most the cells around hold
   std::vector<std::int32_t> boundary_;  // Lees-Edwards: next_epoch's particles
   std::vector<std::int32_t> curve_;  // the cells in Morton order
   std::uint64_t reorder_every_ = kReorderEvents, next_reorder_ = 0;
@@ -202,7 +208,6 @@ Engine<Rule, Observers, kSliding>::Engine(const Geometry& geometry, State& state
   near_.reset(state_.size());
   queue_.reset(state_.size());
   flight_.resize(static_cast<std::size_t>(state_.size()));
-  found_.resize(static_cast<std::size_t>(state_.size()));
   curve_ = cells_.curve();
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
@@ -362,6 +367,8 @@ template <class Rule, class Observers, bool kSliding>
 void Engine<Rule, Observers, kSliding>::link_near(int i, bool all) {
   std::array<CellGrid::Around, CellGrid::kMostAround> around;
   const int cells = cells_.around(cells_.cell_of(i), around);
+  const std::size_t most = static_cast<std::size_t>(cells) * cells_.capacity();
+  if (found_.size() < most) found_.resize(most);
   // Plain pointers and locals: the scan is a third of the run time, and the compiler cannot keep
   // members in registers across the stores to found_.
   const Sphere* sphere = near_.sphere.data();

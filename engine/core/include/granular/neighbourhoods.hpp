@@ -54,9 +54,11 @@ class Neighbourhoods {
   Eigen::Matrix3Xd centres() const;
   Eigen::VectorXd reaches() const;
 
+  // A select, not a branch: both words are there to read whatever the length.
   std::span<const std::int32_t> of(int i) const {
-    const std::int32_t* b = block(i);
-    return {b + 1, static_cast<std::size_t>(b[0])};
+    const std::int32_t* b = line(i);
+    const std::int32_t* first = b[0] <= kInline ? b + 1 : chunk(b[1]);
+    return {first, static_cast<std::size_t>(b[0])};
   }
   // Makes i and j neighbours of each other, i seeing j through `image`.
   void link(int i, int j, int image) {
@@ -68,26 +70,37 @@ class Neighbourhoods {
   // The particles stored again: the new k is the old order[k], old i the new to[i].
   void renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to);
   std::size_t bytes() const;
+  // Lists that do not fit their line (each in a chunk of its own).
+  std::size_t long_lists() const;
 
  private:
-  // A list is its length and then its entries, in cache lines of its own:
-  // a typical list (nine entries) is one line, where a length kept apart
-  // would cost a second line at every partner an update touches.
+  // A list is a cache line of its own: its length and up to kInline entries,
+  // so a typical list (eleven entries) costs one line however long the
+  // longest is. A longer list moves whole into a chunk of the spill pool
+  // (its line keeps the length and the chunk's number), so it stays one
+  // span; it moves back when it is short again. Moves keep the entries'
+  // order, so every list reads as it would in one block of its own.
   static constexpr int kSlots = kCacheLine / sizeof(std::int32_t);
-  std::int32_t* block(int i) { return list_.data() + static_cast<std::size_t>(i) * stride_; }
-  const std::int32_t* block(int i) const { return list_.data() + static_cast<std::size_t>(i) * stride_; }
+  static constexpr int kInline = kSlots - 1;
+  std::int32_t* line(int i) { return list_.data() + static_cast<std::size_t>(i) * kSlots; }
+  const std::int32_t* line(int i) const { return list_.data() + static_cast<std::size_t>(i) * kSlots; }
+  std::int32_t* chunk(std::int32_t c) { return spill_.data() + static_cast<std::size_t>(c) * chunk_slots_; }
+  const std::int32_t* chunk(std::int32_t c) const { return spill_.data() + static_cast<std::size_t>(c) * chunk_slots_; }
+  std::int32_t* entries(int i) { return line(i)[0] <= kInline ? line(i) + 1 : chunk(line(i)[1]); }
   void push(int i, std::int32_t entry) {
-    std::int32_t* b = block(i);
-    if (b[0] == stride_ - 1) {
-      grow();
-      b = block(i);
-    }
-    b[1 + b[0]++] = entry;
+    std::int32_t* b = line(i);
+    if (b[0] < kInline) b[1 + b[0]++] = entry;
+    else push_long(i, entry);
   }
-  void grow();
+  void push_long(int i, std::int32_t entry);
+  std::int32_t take_chunk();
+  void free_chunk(std::int32_t c);
+  void widen();
 
-  int stride_ = 0;  // slots per list: its length and stride_ - 1 entries
-  ParticleArray<std::int32_t> list_;
+  ParticleArray<std::int32_t> list_;  // kSlots a particle
+  ParticleArray<std::int32_t> spill_;  // chunks of chunk_slots_ entries; a free one's first slot links the next
+  int chunk_slots_ = 2 * kSlots;
+  std::int32_t free_ = -1;  // the first free chunk, or -1
 };
 
 }  // namespace granular
