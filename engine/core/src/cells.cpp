@@ -20,7 +20,6 @@ CellGrid::CellGrid(const Vec3& lo, const Vec3& extent, const std::array<bool, 3>
   capacity_ = 8;
   member_.assign(static_cast<std::size_t>(cells()) * capacity_, -1);
   size_.assign(static_cast<std::size_t>(cells()), 0);
-  slot_.assign(static_cast<std::size_t>(particles), -1);
   cell_.assign(static_cast<std::size_t>(particles), -1);
 }
 
@@ -33,19 +32,19 @@ int CellGrid::locate(const Vec3& p) const {
 
 void CellGrid::insert(int i, int c) {
   if (size_[c] == capacity_) grow();
-  slot_[i] = size_[c]++;
-  member_[static_cast<std::size_t>(c) * capacity_ + slot_[i]] = i;
+  member_[static_cast<std::size_t>(c) * capacity_ + size_[c]++] = i;
   cell_[i] = c;
 }
 
 void CellGrid::remove(int i) {
-  // The cell's last member takes i's slot.
+  // The cell's last member takes i's slot, found by a scan of the few
+  // members (a slot kept per particle would be 4 bytes a grain more).
   const int c = cell_[i];
   std::int32_t* first = member_.data() + static_cast<std::size_t>(c) * capacity_;
-  const int last = first[--size_[c]];
-  first[slot_[i]] = last;
-  slot_[last] = slot_[i];
-  slot_[i] = cell_[i] = -1;
+  std::int32_t* at = first;
+  while (*at != i) ++at;
+  *at = first[--size_[c]];
+  cell_[i] = -1;
 }
 
 void CellGrid::grow() {
@@ -91,12 +90,8 @@ void CellGrid::renumber(const std::vector<std::int32_t>& order, const std::vecto
       std::int32_t& m = member_[c * capacity_ + s];
       m = to[m];
     }
-  std::vector<std::int32_t> slot(order.size()), cell(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    slot[k] = slot_[order[k]];
-    cell[k] = cell_[order[k]];
-  }
-  slot_ = std::move(slot);
+  std::vector<std::int32_t> cell(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) cell[k] = cell_[order[k]];
   cell_ = std::move(cell);
 }
 

@@ -26,7 +26,7 @@ void EventQueue::rebuild(std::vector<Event> events, std::vector<std::int32_t> ke
     for (int i = 0; i < n; ++i) key_.push_back(i);
   // One bucket per particle: a window then holds about kPerBucket x N events.
   buckets_ = std::max(n, 1);
-  link_.assign(static_cast<std::size_t>(n), Link{-1, -1, 0, 0});
+  link_.assign(static_cast<std::size_t>(n), Link{-1, -1});
   head_.assign(static_cast<std::size_t>(buckets_) + 1, -1);
   heap_.clear();
   clear_window();
@@ -41,52 +41,50 @@ std::size_t EventQueue::bytes() const {
 }
 
 void EventQueue::set(int i, const Event& e) {
+  const std::int32_t from = home(events_[i].time), to = home(e.time);
   events_[i] = e;
   if (e.time < kInf) idle_ = false;
-  const std::int32_t to = home(e.time);
-  const Link& l = link_[i];
-  if (l.bucket == kHeap) {
+  if (from == kHeap) {
     if (to == kHeap) {  // stays in the heap: move it up or down
+      const int pos = link_[i].next;
       const Slot s{e.time, i, key_[i]};
-      if (before(s, heap_[l.pos])) sift_up(l.pos, s);
-      else sift_down(l.pos, s);
+      if (before(s, heap_[pos])) sift_up(pos, s);
+      else sift_down(pos, s);
     } else {  // the common case: the top particle's next event lies in a later bucket
       pop_heap(i);
       push_list(i, to);
     }
   } else if (to == kHeap) {
-    pop_list(i);
+    pop_list(i, from);
     push_heap(i, e.time);
-  } else if (to != l.bucket) {
-    pop_list(i);
+  } else if (to != from) {
+    pop_list(i, from);
     push_list(i, to);
   }
 }
 
 void EventQueue::push_list(int i, std::int32_t b) const {
   Link& l = link_[i];
-  l.bucket = b;
   l.prev = -1;
   l.next = head_[b];
   if (l.next >= 0) link_[l.next].prev = i;
   head_[b] = i;
 }
 
-void EventQueue::pop_list(int i) const {
+void EventQueue::pop_list(int i, std::int32_t b) const {
   const Link& l = link_[i];
   if (l.prev >= 0) link_[l.prev].next = l.next;
-  else head_[l.bucket] = l.next;
+  else head_[b] = l.next;
   if (l.next >= 0) link_[l.next].prev = l.prev;
 }
 
 void EventQueue::push_heap(int i, double t) const {
-  link_[i].bucket = kHeap;
   heap_.push_back(Slot{t, i, key_[i]});
   sift_up(static_cast<int>(heap_.size()) - 1, Slot{t, i, key_[i]});
 }
 
 void EventQueue::pop_heap(int i) const {
-  const int pos = link_[i].pos;
+  const int pos = link_[i].next;
   const Slot last = heap_.back();
   heap_.pop_back();
   if (pos == static_cast<int>(heap_.size())) return;  // i was the last slot

@@ -3,7 +3,8 @@
 // particle's partners are in the 27 cells around it. Each cell keeps its
 // particles' indices side by side in a fixed number of slots (more when a
 // cell fills), so a scan loads a cell's members at once, not one dependent
-// load per member as a linked list would; moving between cells is O(1).
+// load per member as a linked list would; a move scans the few members of
+// the cell left for the slot to free.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -77,9 +78,7 @@ class CellGrid {
 
   // Memory of the grid's arrays. The order of a cell's members decides
   // nothing: neighbourhood lists break ties by index.
-  std::size_t bytes() const {
-    return sizeof(std::int32_t) * (member_.size() + size_.size() + slot_.size() + cell_.size());
-  }
+  std::size_t bytes() const { return sizeof(std::int32_t) * (member_.size() + size_.size() + cell_.size()); }
 
  private:
   void grow();
@@ -109,7 +108,6 @@ class CellGrid {
   int capacity_ = 0;  // slots per cell
   std::vector<std::int32_t> member_;  // cell c's members in slots [c capacity_, c capacity_ + size_[c])
   std::vector<std::int32_t> size_;  // members per cell
-  std::vector<std::int32_t> slot_;  // per particle: its slot in its cell
   std::vector<std::int32_t> cell_;  // per particle: its cell, or -1
 };
 

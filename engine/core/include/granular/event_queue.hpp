@@ -58,17 +58,22 @@ class EventQueue {
     double time;
     std::int32_t particle, key;  // the key fills what was padding
   };
-  // Where a particle's event waits: a bucket's (or the overflow's) doubly
-  // linked list, or the heap at `pos`. One 16-byte record per particle.
+  // A particle's place: its neighbours in a bucket's (or the overflow's)
+  // doubly linked list, or in the heap its position (in `next`). Which of
+  // the two, and which bucket, is home() of its event's time (see there):
+  // 8 bytes a particle, not 16 with the bucket and position apart.
   struct Link {
-    std::int32_t next, prev, bucket, pos;
+    std::int32_t next, prev;
   };
   static constexpr std::int32_t kHeap = -1;
   static bool before(const Slot& a, const Slot& b) { return a.time < b.time || (a.time == b.time && a.key < b.key); }
   // The bucket an event at time t belongs in: kHeap up to the current
   // bucket (earlier times included), buckets_ (the overflow) at and beyond
   // the window's end. Monotone in t, so every event outside the heap is
-  // later than every event in it.
+  // later than every event in it. It is also where each event is: the
+  // window changes only with every bucket empty and every event placed
+  // again, and the current bucket moves on only to a bucket that settle()
+  // then empties into the heap.
   std::int32_t home(double t) const {
     const double x = (t - base_) * inv_width_;
     if (x < double(cur_ + 1)) return kHeap;
@@ -76,14 +81,14 @@ class EventQueue {
     return buckets_;
   }
   void push_list(int i, std::int32_t b) const;
-  void pop_list(int i) const;
+  void pop_list(int i, std::int32_t b) const;
   void push_heap(int i, double t) const;
   void pop_heap(int i) const;
   void sift_up(int pos, Slot s) const;
   void sift_down(int pos, Slot s) const;
   void place(int pos, const Slot& s) const {
     heap_[pos] = s;
-    link_[s.particle].pos = pos;
+    link_[s.particle].next = pos;
   }
   void settle() const;
   bool lay_window() const;
