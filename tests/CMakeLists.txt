@@ -31,7 +31,7 @@ target_compile_definitions(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_DEFINITI
 target_compile_options(granular_test_pch_O0 PRIVATE -O0)
 target_precompile_headers(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_HEADERS})
 
-# One test executable: its sources, the libraries, the shared precompiled header.
+# One test executable (one a folder: a link each, not one a file): its sources, the libraries, the shared precompiled header.
 function(granular_test_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE granular_run granular_analysis GTest::gtest_main)
@@ -67,20 +67,17 @@ endfunction()
 set(UNIT_TESTS apart cells collision_rules event_queue h5_growing h5_strings log_histogram neighbourhoods new_observer
     observers progress storage_order)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/unit ${UNIT_TESTS})
-foreach(t ${UNIT_TESTS})
-  granular_test(unit_${t}_test unit unit/${t}_test.cpp)
-endforeach()
+list(TRANSFORM UNIT_TESTS REPLACE "(.+)" "unit/\\1_test.cpp" OUTPUT_VARIABLE UNIT_TESTS_SOURCES)
+granular_test(unit_tests unit ${UNIT_TESTS_SOURCES})
 
 set(PHYSICS_TESTS cooling elastic_gas lees_edwards memory memory_long robustness single_collision stages)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/physics ${PHYSICS_TESTS})
-# memory_long (shear's peak memory over 128 t*, 4000 grains): label long, make test-long's.
-foreach(t ${PHYSICS_TESTS})
-  set(label physics)
-  if(t STREQUAL memory_long)
-    set(label long)
-  endif()
-  granular_test(physics_${t}_test ${label} physics/${t}_test.cpp)
-endforeach()
+# memory_long (shear's peak memory over 128 t*, 4000 grains): label long, make test-long's, in an
+# executable of its own; the rest in one.
+list(REMOVE_ITEM PHYSICS_TESTS memory_long)
+list(TRANSFORM PHYSICS_TESTS REPLACE "(.+)" "physics/\\1_test.cpp" OUTPUT_VARIABLE PHYSICS_TESTS_SOURCES)
+granular_test(physics_tests physics ${PHYSICS_TESTS_SOURCES})
+granular_test(physics_memory_long_test long physics/memory_long_test.cpp)
 
 add_subdirectory(extremes)
 add_subdirectory(faults)

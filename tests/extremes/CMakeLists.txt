@@ -7,13 +7,13 @@ set(EXTREMES_TESTS density friction geometry long_run restitution velocity_resti
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR} ${EXTREMES_TESTS})
 # The 1e8-collision run costs more CPU than the rest of the matrix: label
 # long, run by make test-long and make stability, not by make test.
-foreach(t ${EXTREMES_TESTS})
-  set(label extremes)
-  if(t STREQUAL long_run)
-    set(label long)
-  endif()
-  granular_test(extremes_${t}_test ${label} ${t}_test.cpp)
-  add_dependencies(extremes_${t}_test initialise shear)
+# long_run (1e8 collisions at phi 0.6): label long, an executable of its own; the rest in one.
+list(REMOVE_ITEM EXTREMES_TESTS long_run)
+list(TRANSFORM EXTREMES_TESTS APPEND "_test.cpp" OUTPUT_VARIABLE sources)
+granular_test(extremes_tests extremes ${sources})
+granular_test(extremes_long_run_test long long_run_test.cpp)
+foreach(t extremes_tests extremes_long_run_test)
+  add_dependencies(${t} initialise shear)
 endforeach()
 unset(GRANULAR_TEST_PROPERTIES)
 
