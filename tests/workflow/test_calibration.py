@@ -80,7 +80,7 @@ def test_a_mean_that_drifts_within_the_window_is_called_not_steady():
     steady, drifting = _fits(b(-0.02) + _others())["B"], _fits(b(-0.06) + _others())["B"]
     assert steady["steady"]["value"] == pytest.approx(-0.02) and not any("steady" in n for n in steady["notes"])
     assert drifting["steady"]["value"] == pytest.approx(-0.06)
-    assert any(n.startswith("not steady: mean P* moved by -6 %") for n in drifting["notes"])
+    assert any(n.startswith("not steady: mean P* moved by -6.0 %") for n in drifting["notes"])
     assert drifting["phi"] == steady["phi"]  # reported, never fitted
 
 

@@ -171,9 +171,9 @@ def steadiness(record, summaries, phi, target, tol_band):
     tol = 0.5 * (tol_band[1] - tol_band[0]) / target
     if drift["value"] is None or abs(drift["value"]) <= 0.5 * tol:
         return []
-    return [f"not steady: mean P* moved by {100 * drift['value']:+.0f} % from the first half of the averaging "
-            f"window to the second (seeds {100 * drift['min']:+.0f} to {100 * drift['max']:+.0f} %), over half "
-            f"the tolerance ({100 * tol:.0f} %): longer calibration runs would move phi"]
+    return [f"not steady: mean P* moved by {100 * drift['value']:+.1f} % from the first half of the averaging "
+            f"window to the second (seeds {100 * drift['min']:+.1f} to {100 * drift['max']:+.1f} %), above "
+            f"{50 * tol:.0f} %, half the claim's {100 * tol:.0f} % tolerance: longer calibration runs would move phi"]
 
 
 def checks(names, summaries, phi):
