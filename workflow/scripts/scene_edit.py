@@ -11,17 +11,15 @@ import argparse
 import json
 
 
-def _parent(d, key):
-    *path, last = key.split(".")
-    for k in path:
-        d = d[k]
-    return d, last
-
-
 def _get(d, key):
     for k in key.split("."):
         d = d[k]
     return d
+
+
+def _put(d, key, value):
+    path, _, last = key.rpartition(".")
+    (_get(d, path) if path else d)[last] = value
 
 
 def main():
@@ -40,15 +38,12 @@ def main():
         scene = json.loads(a.scene)
     for item in a.set:
         key, value = item.split("=", 1)
-        parent, last = _parent(scene, key)
-        parent[last] = json.loads(value)
+        _put(scene, key, json.loads(value))
     for item in a.take:
         key, where = item.split("=", 1)
         path, source = where.rsplit(":", 1)
         with open(path) as f:
-            value = _get(json.load(f), source)
-        parent, last = _parent(scene, key)
-        parent[last] = value
+            _put(scene, key, _get(json.load(f), source))
     with open(a.out, "w") as f:
         json.dump(scene, f, indent=1)
 
