@@ -1,13 +1,14 @@
 """Our files in the field's own tools (issue 17), on the ci run E's outputs:
 MDAnalysis's H5MD reader opens init.h5 and run.h5 (positions, velocities,
-box and times equal ours); ParaView (pvpython under xvfb-run: its offscreen
-mode still wants an X display) reads the XDMF sidecar with each of its two
+box and times equal ours); ParaView (pvpython on an Xvfb display: its offscreen
+mode still wants one) reads the XDMF sidecar with each of its two
 readers (XDMF Reader, Xdmf3 Reader) and renders the last snapshot to a PNG.
 The GSD export is opened with gsd in test_workflow.py.
 """
 
 import os
 import re
+import select
 import shutil
 import subprocess
 import warnings
@@ -46,20 +47,47 @@ def test_mdanalysis_reads_init_and_run(ci_run):
             np.testing.assert_allclose(ts.dimensions, list(np.diagonal(box[i])) + [90, 90, 90], rtol=1e-6)
 
 
+@pytest.fixture(scope="module")
+def x_display():
+    """A private Xvfb. -displayfd lets the server take the first display it can bind: xvfb-run -a
+    guesses one from /tmp's lock files and fails where another /tmp's server holds that socket."""
+    xvfb = shutil.which("Xvfb")
+    assert xvfb, "Xvfb missing: bash .ci/deps installs xvfb"
+    r, w = os.pipe()
+    server = subprocess.Popen([xvfb, "-displayfd", str(w), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                              pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    os.close(w)
+    number = b""
+    while not number.endswith(b"\n") and select.select([r], [], [], 60)[0]:
+        chunk = os.read(r, 16)
+        if not chunk:
+            break
+        number += chunk
+    os.close(r)
+    if not number.strip():
+        server.kill()
+        pytest.fail("Xvfb gave no display: " + server.communicate()[1].decode(errors="replace")[-2000:])
+    yield ":" + number.decode().strip()
+    server.terminate()
+    server.wait(timeout=30)
+
+
 @pytest.mark.parametrize("reader", ["XDMFReader", "Xdmf3ReaderS"])
-def test_paraview_renders_a_snapshot(ci_run, tmp_path, reader):
+def test_paraview_renders_a_snapshot(ci_run, tmp_path, reader, x_display):
     """Both readers ParaView's open dialog offers for run.xdmf: the legacy one and Xdmf3."""
-    pvpython, xvfb = shutil.which("pvpython"), shutil.which("xvfb-run")
-    assert pvpython and xvfb, "pvpython or xvfb-run missing: bash .ci/deps installs python3-paraview and xvfb"
+    pvpython = shutil.which("pvpython")
+    assert pvpython, "pvpython missing: bash .ci/deps installs python3-paraview"
     _ok(ci_run)
     xdmf = ci_run.profile_dir / "E" / "run.xdmf"
     png = tmp_path / f"E-last-snapshot-{reader}.png"
     script = os.path.join(HERE, "pv_render.py")
-    cmd = [xvfb, "-a", "-s", "-screen 0 1024x768x24", pvpython, script, str(xdmf), str(png), reader]
+    cmd = [pvpython, script, str(xdmf), str(png), reader]
+    env = dict(os.environ, DISPLAY=x_display)
+    env.pop("XAUTHORITY", None)
     # Twice at most: an X server that fails to come up under load is not ours to test.
     errors = []
     for _ in range(2):
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
         if p.returncode == 0:
             break
         errors.append("\n".join(line for line in p.stderr.splitlines() if not re.match(r"\s+\d+\s+0x", line))[:3000])
