@@ -24,8 +24,12 @@ def plot(ax, f):
                 f"({len(t)} segments, {len(fr)} frequencies in the band)", ha="center", va="center",
                 transform=ax.transAxes, fontsize=9)
         return f"Hamming segments of {at.get('segment_samples')} samples"
-    # colour scale clipped at the 99th percentile: a start-up transient would wash out the rest
-    pc = ax.pcolormesh(t, fr, M.T, shading="nearest", cmap="viridis", vmax=np.percentile(M, 99))
+    # Colour scale: the 99th percentile past the window's first tenth. Run E's start-up transient
+    # is 300 times the steady amplitude and fills more than 1 % of the segments, so a percentile
+    # over all of them would still wash out the rest.
+    steady = M[t >= t[0] + 0.1 * (t[-1] - t[0])]
+    vmax = np.percentile(steady if steady.size else M, 99)
+    pc = ax.pcolormesh(t, fr, M.T, shading="nearest", cmap="viridis", vmax=vmax)
     cb = ax.figure.colorbar(pc, ax=ax)
     cb.set_label("|STFT| of P* (amplitude)")
     return (f"Hamming segments of {at.get('segment_samples')} samples, hop {at.get('hop_samples')}; "
