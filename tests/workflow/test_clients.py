@@ -48,14 +48,18 @@ def test_mdanalysis_reads_init_and_run(ci_run):
 
 
 @pytest.fixture(scope="module")
-def x_display():
-    """A private Xvfb. -displayfd lets the server take the first display it can bind: xvfb-run -a
-    guesses one from /tmp's lock files and fails where another /tmp's server holds that socket."""
+def x_display(tmp_path_factory):
+    """A private Xvfb for the module. -noreset: by default the server resets when its last client
+    leaves, and a client that connects during the reset is refused; under load (ctest beside
+    pytest) that was 1 pvpython in 3. -displayfd: the server takes the first display it can
+    bind, where xvfb-run -a guesses one from /tmp's lock files."""
     xvfb = shutil.which("Xvfb")
     assert xvfb, "Xvfb missing: bash .ci/deps installs xvfb"
     r, w = os.pipe()
-    server = subprocess.Popen([xvfb, "-displayfd", str(w), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                              pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    cmd = [xvfb, "-displayfd", str(w), "-screen", "0", "1024x768x24", "-nolisten", "tcp", "-noreset"]
+    log = tmp_path_factory.mktemp("xvfb") / "xvfb.log"  # a file, not a pipe nobody reads: it could fill
+    with open(log, "w") as err:
+        server = subprocess.Popen(cmd, pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=err)
     os.close(w)
     number = b""
     while not number.endswith(b"\n") and select.select([r], [], [], 60)[0]:
@@ -66,7 +70,8 @@ def x_display():
     os.close(r)
     if not number.strip():
         server.kill()
-        pytest.fail("Xvfb gave no display: " + server.communicate()[1].decode(errors="replace")[-2000:])
+        server.wait(timeout=30)
+        pytest.fail(f"Xvfb gave no display ({log}): " + log.read_text(errors="replace")[-2000:])
     yield ":" + number.decode().strip()
     server.terminate()
     server.wait(timeout=30)
@@ -84,7 +89,7 @@ def test_paraview_renders_a_snapshot(ci_run, tmp_path, reader, x_display):
     cmd = [pvpython, script, str(xdmf), str(png), reader]
     env = dict(os.environ, DISPLAY=x_display)
     env.pop("XAUTHORITY", None)
-    # Twice at most: an X server that fails to come up under load is not ours to test.
+    # Twice at most: a render that fails once under load is not ours to test.
     errors = []
     for _ in range(2):
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
