@@ -41,8 +41,9 @@ def plot(ax, f):
     ax.set_xlim(max(lo / 10, edges[0]), edges[keep][-1] * 2)
     ax.set_title(style.run_label(f))
     ax.legend(loc="upper right", framealpha=0.9)
-    since = h5run.scene(f)["run"].get("free_times")
-    return f"{int(total)} free times of every grain, every collision from {since} on"
+    since = h5run.scene(f)["run"].get("free_times", True)  # true, or an interval: {"t_star": 50}, {"time": 2}
+    start = "the start" if since is True else f"t* {since['t_star']:g}" if "t_star" in since else f"{since['time']:g} s"
+    return f"{int(total)} free times of every grain, every collision from {start} on"
 
 
 if __name__ == "__main__":

@@ -63,7 +63,11 @@ def save(fig, paths, note=None):
     """Save the figure to each of `paths` (PNG, PDF); `note` (e.g. windows clipped on a reduced run)
     goes bottom-left."""
     if note:
-        fig.text(0.01, 0.005, note, fontsize=7, color="0.4", ha="left", va="bottom")
+        # Below everything drawn (tick labels, x label, a legend under the axes), never over it:
+        # lay the figure out first, then hang the note under its tight box.
+        fig.canvas.draw()
+        bottom = fig.get_tightbbox(fig.canvas.get_renderer()).y0 / fig.get_figheight()
+        fig.text(0.01, bottom - 0.01, note, fontsize=7, color="0.4", ha="left", va="top")
     for path in paths:
         os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
         fig.savefig(path, bbox_inches="tight")
