@@ -50,9 +50,9 @@ def test_mdanalysis_reads_init_and_run(ci_run):
 @pytest.fixture(scope="module")
 def x_display(tmp_path_factory):
     """A private Xvfb for the module. -noreset: by default the server resets when its last client
-    leaves, and a client that connects during the reset is refused; under load (ctest beside
-    pytest) that was 1 pvpython in 3. -displayfd: the server takes the first display it can
-    bind, where xvfb-run -a guesses one from /tmp's lock files."""
+    leaves, and a client that connects during the reset is refused: beside ctest -j2 that was
+    14 pvpython runs in 61. -displayfd: the server takes the first display it can bind, where
+    xvfb-run -a guesses one from /tmp's lock files."""
     xvfb = shutil.which("Xvfb")
     assert xvfb, "Xvfb missing: bash .ci/deps installs xvfb"
     r, w = os.pipe()
