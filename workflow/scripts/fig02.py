@@ -42,7 +42,12 @@ def plot(ax, f):
     ax.set_title(style.run_label(f))
     ax.legend(loc="upper right", framealpha=0.9)
     since = h5run.scene(f)["run"].get("free_times", True)  # true, or an interval: {"t_star": 50}, {"time": 2}
-    start = "the start" if since is True else f"t* {since['t_star']:g}" if "t_star" in since else f"{since['time']:g} s"
+    if since is True:
+        start = "the start"
+    elif "t_star" in since:
+        start = f"t* {since['t_star']:g}"
+    else:
+        start = f"{since['time']:g} s"
     return f"{int(total)} free times of every grain, every collision from {start} on"
 
 

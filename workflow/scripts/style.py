@@ -64,8 +64,7 @@ def save(fig, paths, note=None):
     goes bottom-left."""
     if note:
         # Below everything drawn (tick labels, x label, a legend under the axes), never over it:
-        # lay the figure out first, then hang the note under its tight box.
-        fig.canvas.draw()
+        # hang the note under the tight box of what is already there.
         bottom = fig.get_tightbbox(fig.canvas.get_renderer()).y0 / fig.get_figheight()
         fig.text(0.01, bottom - 0.01, note, fontsize=7, color="0.4", ha="left", va="top")
     for path in paths:
