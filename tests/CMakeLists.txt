@@ -33,18 +33,33 @@ target_precompile_headers(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_HEADERS})
 
 # One test executable (one a folder: a link each, not one a file): its sources, the libraries, the shared precompiled header.
 function(granular_test_executable name)
+  granular_test_built(${name} ${ARGN})
+  add_dependencies(test-programs ${name})
+endfunction()
+
+# The same, built by `make build` (and so `make test-long`) but not by test-programs.
+function(granular_test_built name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE granular_run granular_analysis GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE ${GRANULAR_TEST_DEFINITIONS})
   target_precompile_headers(${name} REUSE_FROM granular_test_pch)
-  add_dependencies(test-programs ${name})
 endfunction()
 
 function(granular_test name label)
   granular_test_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${GRANULAR_TEST_PROPERTIES} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# A suite of the label long: make test neither builds nor runs it. One ctest test for the whole
+# executable, declared at configure time (a discovered suite that was never built would be a
+# failing <name>_NOT_BUILT test without the label).
+function(granular_long_test name)
+  granular_test_built(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS long TIMEOUT 3600 ${GRANULAR_TEST_PROPERTIES})
 endfunction()
 
 # Each folder lists its tests: a listed file that is missing stops the
@@ -77,7 +92,7 @@ granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/physics ${PHYSICS_TESTS})
 list(REMOVE_ITEM PHYSICS_TESTS memory_long)
 list(TRANSFORM PHYSICS_TESTS REPLACE "(.+)" "physics/\\1_test.cpp" OUTPUT_VARIABLE PHYSICS_TESTS_SOURCES)
 granular_test(physics_tests physics ${PHYSICS_TESTS_SOURCES})
-granular_test(physics_memory_long_test long physics/memory_long_test.cpp)
+granular_long_test(physics_memory_long_test physics/memory_long_test.cpp)
 
 add_subdirectory(extremes)
 add_subdirectory(faults)

@@ -33,8 +33,9 @@ std::string refusal(const nlohmann::json& j) {
 
 }  // namespace
 
-// A free path of ~100 cells per collision: cell crossings dominate.
-TEST(Density, NearVacuum) { elastic(1000, 1e-3, 20000); }
+// A free path of ~100 cells per collision: cell crossings dominate, 1160 neighbourhood
+// renewals a collision (engine-bench --n 1000 --phi 0.001): 5000 collisions are 6e6 of them.
+TEST(Density, NearVacuum) { elastic(1000, 1e-3, 5000); }
 TEST(Density, Dense) { elastic(500, 0.58, 300000); }
 
 TEST(Density, AtAndAboveRandomClosePackingRefusedBeforeAnyWork) {

@@ -7,6 +7,7 @@ set(FAULTS_TESTS bad_input faults fuzz_regressions outputs checkpoint initial_ge
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR} ${FAULTS_TESTS})
 foreach(t ${FAULTS_TESTS})
   granular_test_executable(faults_${t} ${t}_test.cpp)
+  target_link_libraries(faults_${t} PRIVATE granular_extremes)
   target_compile_options(faults_${t} PRIVATE -O0)
   set_target_properties(faults_${t} PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM granular_test_pch_O0)
   add_dependencies(faults_${t} initialise shear measure-gr measure-order spectra)
