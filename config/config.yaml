@@ -39,11 +39,13 @@ runs:
 # Extra seeds of the runs, per profile (a list for every run, or per run),
 # for verdicts that survive a change of seed: the report gives a verdict only
 # where every seed agrees, and shows their spread. A run that costs more than
-# about 5 CPU minutes keeps one seed (the paper profile's runs but A).
+# about 5 CPU minutes keeps one seed (the paper profile's runs but A). The ci
+# profiles judge each claim over two seeds, the fewest that show a spread: a
+# third cost make test 70 CPU-s (ci run B alone 20).
 seeds:
-  ci: [2, 3]
+  ci: [2]
   paper: {A: [2, 3]}
-  ci-calibrated: [2, 3]
+  ci-calibrated: [2]
   paper-calibrated: [2, 3]  # every calibrated run has three seeds (the states are looser, the runs cheaper)
 
 # Viewer sidecars built by default beside every run.h5 (XDMF for ParaView).

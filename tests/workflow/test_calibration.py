@@ -163,7 +163,9 @@ def test_twin_scenes_differ_from_the_base_only_in_the_solid_fraction(ci_run):
         base["grains"].pop("solid_fraction")
         assert twin == base, run
         assert (ci_run.results / "ci-calibrated" / run / "run.h5").exists()
-        for k in (2, 3):
+        seeds = yaml.safe_load(open(os.path.join(ROOT, "config", "config.yaml")))["seeds"]["ci-calibrated"]
+        assert seeds
+        for k in seeds:
             assert (ci_run.results / "ci-calibrated" / f"{run}~s{k}" / "run.h5").exists()
 
 

@@ -144,9 +144,11 @@ def test_ci_run_through_slurm_equals_the_local_run(ci_run, slurm, tmp_path, monk
     (tmp_path / "w").mkdir()
     target = tmp_path / "res" / "ci" / "E" / "spectra.h5"
     # The profile as a site would point it at its cluster: its partition, no account (no slurmdbd here).
+    # A status check a second, not Snakemake's one in 33 s for Slurm: the three jobs run one after
+    # another in seconds each, and 33 s of waiting after each was 100 of this test's 135 s.
     p = snakemake(tmp_path / "w", "--profile", PROFILE, str(target),
                   "--default-resources", f"slurm_partition={PARTITION}", "runtime=30", "mem_mb=2000",
-                  config=cfg, timeout=900)
+                  "--max-status-checks-per-second", "1", config=cfg, timeout=900)
     out = p.stdout + p.stderr
     assert p.returncode == 0, out[-4000:]
     ids = re.findall(r"has been submitted with SLURM jobid (\d+)", out)
