@@ -79,6 +79,10 @@ function(granular_listed dir)
   endforeach()
 endfunction()
 
+# The fuzzers first: Ninja starts targets in the order they are declared, and scene-fuzzer is one
+# clang command of a minute that would otherwise end the build alone.
+add_subdirectory(fuzz)
+
 set(UNIT_TESTS apart cells collision_rules event_queue h5_growing h5_strings log_histogram neighbourhoods new_observer
     observers progress storage_order)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/unit ${UNIT_TESTS})
@@ -96,6 +100,5 @@ granular_long_test(physics_memory_long_test physics/memory_long_test.cpp)
 
 add_subdirectory(extremes)
 add_subdirectory(faults)
-add_subdirectory(fuzz)
 
 add_subdirectory(analysis)

@@ -14,3 +14,5 @@ foreach(t ${FAULTS_TESTS})
   add_test(NAME faults_${t} COMMAND faults_${t})
   set_tests_properties(faults_${t} PROPERTIES LABELS faults FIXTURES_REQUIRED stability_table)
 endforeach()
+# Its seconds here, so that ctest -j2 starts it among the first (tests/fuzz/CMakeLists.txt).
+set_tests_properties(faults_faults PROPERTIES COST 22)

@@ -24,7 +24,8 @@ target_include_directories(hdf5-fuzzer PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(hdf5-fuzzer PRIVATE GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(hdf5-fuzzer initialise shear measure-gr measure-order spectra)
 add_test(NAME fuzz_hdf5_inputs COMMAND hdf5-fuzzer)
-set_tests_properties(fuzz_hdf5_inputs PROPERTIES LABELS fuzz TIMEOUT 900)
+# COST (its seconds here): ctest -j2 starts the costliest tests first, so that none ends alone.
+set_tests_properties(fuzz_hdf5_inputs PROPERTIES LABELS fuzz TIMEOUT 900 COST 13)
 
 if(GRANULAR_FUZZ)
   set(fuzzer ${CMAKE_BINARY_DIR}/bin/scene-fuzzer)
@@ -51,7 +52,7 @@ if(GRANULAR_FUZZ)
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-artifacts/
                    ${CMAKE_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions ${CMAKE_SOURCE_DIR}/config/scenes)
-  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 300)
+  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 300 COST 60)
   # --help prints the usage and stops (libFuzzer alone would take it for a corpus and fuzz).
   add_test(NAME fuzz_scene_fuzzer_help COMMAND ${fuzzer} --help)
   set_tests_properties(fuzz_scene_fuzzer_help PROPERTIES LABELS fuzz TIMEOUT 10
