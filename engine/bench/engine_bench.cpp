@@ -6,8 +6,8 @@
 // The observers are, by default, all a gas's collisions can feed (counts,
 // virial, dissipation); `none` times the bare loop.
 // --scaling: the rate from N = 4000 to 1000000 against N = 4000, the
-// packing made fast (growth rate 1) and each point timed over at least 10
-// collisions a grain after 2 to settle.
+// packing made fast (growth rate 1; a large N from a tile, packed_world) and
+// each point timed over at least 10 collisions a grain after 2 to settle.
 // Without flags: the table (phi 0.5 and 0.58 at N = 4000 and 32000,
 // Walton at phi 0.565). Under `valgrind --tool=callgrind --instr-atstart=no`
 // only the timed loop is instrumented (docs/PERFORMANCE.md: simulated cache
@@ -42,10 +42,10 @@ struct Point {
   double median = 0, pack_seconds = 0, timed_seconds = 0, bytes_per_grain = 0;
 };
 
-Scene bench_scene(int n, double phi, bool rough, double growth_rate) {
+Scene bench_scene(int n, double phi, bool rough, double growth_rate, double side = 1.0) {
   nlohmann::json j = {{"name", "bench"},
                       {"seed", 1},
-                      {"geometry", {{"kind", "periodic"}, {"box", {1.0, 1.0, 1.0}}}},
+                      {"geometry", {{"kind", "periodic"}, {"box", {side, side, side}}}},
                       {"grains", {{"count", n}, {"solid_fraction", phi}}},
                       {"initialise", {{"temperature", 1.0}, {"growth_rate", growth_rate}}}};
   if (rough) j["collision"] = {{"restitution", 0.93}, {"friction", 0.123}, {"beta0", 0.4}};
@@ -53,6 +53,36 @@ Scene bench_scene(int n, double phi, bool rough, double growth_rate) {
 }
 
 using AllObservers = ObserverSet<Counts, Virial, Dissipation>;
+
+// The packing: N grains grown from points, or, where N is k^3 tiles of at least
+// kTile grains (the largest such k), one tile grown so and repeated k x k x k
+// times (a periodic packing tiles the box with no overlap). Growing a large box
+// costs more than timing it (256000 grains: 7.2e6 events, 38 CPU-s, against the
+// timing's 3.7e6 and 11); thermalise() then gives every grain its own velocity.
+constexpr int kTile = 4000;
+
+World packed_world(int n, double phi, bool rough, double growth_rate) {
+  int k = 1;
+  for (int m = 2; n / (m * m * m) >= kTile; ++m)
+    if (n % (m * m * m) == 0) k = m;
+  const Scene scene = bench_scene(n, phi, rough, growth_rate);
+  World w = make_world(scene);
+  if (k == 1) {
+    compress(scene, w);
+    return w;
+  }
+  const Scene tile_scene = bench_scene(n / (k * k * k), phi, rough, growth_rate, 1.0 / k);
+  World tile = make_world(tile_scene);
+  compress(tile_scene, tile);
+  const int m = tile.state.grains;
+  for (int a = 0, i = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b)
+      for (int c = 0; c < k; ++c)
+        for (int j = 0; j < m; ++j, ++i) w.state.r.col(i) = tile.state.r.col(j) + Vec3(a, b, c) / k;
+  std::fprintf(stderr, "  packing: a tile of %d grains, %d^3 times; largest overlap %.2g sigma\n", m, k,
+               largest_overlap(w, scene.diameter, 0.0));
+  return w;
+}
 
 template <class Observers, class Rule>
 double rate_once(const World& packed, Rule rule, const Options& o, std::size_t& bytes, double& seconds) {
@@ -102,13 +132,13 @@ double rate_once(const World& packed, Rule rule, const Options& o, std::size_t& 
 
 template <class Observers>
 Point bench(int n, double phi, bool rough, const Options& o) {
-  Scene scene = bench_scene(n, phi, rough, o.growth_rate);
-  World packed = make_world(scene);  // one packing, timed runs from it
+  const Scene scene = bench_scene(n, phi, rough, o.growth_rate);
   const std::clock_t pack_start = std::clock();
-  compress(scene, packed);
+  World packed = packed_world(n, phi, rough, o.growth_rate);  // one packing, timed runs from it
   thermalise(scene, packed);
   Point p;
   p.pack_seconds = double(std::clock() - pack_start) / CLOCKS_PER_SEC;
+  std::fprintf(stderr, "  packing: %.2f CPU-s\n", p.pack_seconds);
   std::vector<double> rates;
   std::size_t bytes = 0;
   for (int k = 0; k < o.repeats; ++k) {
