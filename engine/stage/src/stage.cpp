@@ -1,6 +1,7 @@
 #include "granular/stage.hpp"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -24,6 +25,10 @@ extern const char* const version_text;
 
 int run_stage(int argc, char** argv, const StageSpec& spec,
               const std::function<int(const StageArgs&, const Scene&)>& body) {
+  // A fixed mmap threshold: glibc's own rises to the largest block freed, after which the
+  // MiB buffers of HDF5 and the seal come from the heap, which does not shrink, and a long
+  // run's peak RSS grows with its length (docs/PERFORMANCE.md, "Memory in long runs").
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   CLI::App app(spec.description, spec.name);
   StageArgs args;
   app.add_option("--config", args.config, "scene JSON (config/scene.schema.json)")->required();
