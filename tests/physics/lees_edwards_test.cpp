@@ -32,24 +32,18 @@ Vec3 peculiar(const Scene& scene, const State& s, int i, double T) {
 // Smallest pair distance over sigma, every pair through its nearest sliding image (brute force).
 double closest_pair(const Scene& scene, const State& s, double T, const Geometry& g) {
   const double offset = g.slide_offset(T);
-  // Every pair, 1000 times a test: each position once, and the nearest image by comparisons
-  // (a grain is less than a side outside the box, so one shift a side is enough).
+  // Every pair, 1000 times a test: each position once. A grain is less than a side outside
+  // the box, so one shift a side gives the nearest image (minimum_image), twice along x,
+  // where the slide's offset may add a side.
   std::vector<Vec3> r(s.grains);
   for (int i = 0; i < s.grains; ++i) r[i] = s.position_at(i, T);
-  const auto nearest = [](double& x, double side) {
-    if (x > 0.5 * side) x -= side;
-    else if (x < -0.5 * side) x += side;
-  };
   double least = INFINITY;
   for (int i = 0; i < s.grains; ++i) {
     for (int j = i + 1; j < s.grains; ++j) {
       Vec3 d = r[i] - r[j];
       if (d.z() > 0.5 * g.box.z()) d += Vec3(-offset, 0, -g.box.z());
       else if (d.z() < -0.5 * g.box.z()) d += Vec3(offset, 0, g.box.z());
-      nearest(d.x(), g.box.x());
-      nearest(d.x(), g.box.x());  // the slide's offset may add a side
-      nearest(d.y(), g.box.y());
-      least = std::min(least, d.squaredNorm());
+      least = std::min(least, g.minimum_image(g.minimum_image(d)).squaredNorm());
     }
   }
   return std::sqrt(least) / scene.diameter;
