@@ -14,7 +14,7 @@ using namespace granular::analysis;
 
 namespace {
 
-const double pi = std::numbers::pi;
+using std::numbers::pi;
 
 std::vector<double> white(long n, double sd, unsigned seed) {
   std::mt19937_64 rng(seed);

@@ -10,7 +10,7 @@
 using namespace granular::analysis;
 
 namespace {
-const double pi = std::numbers::pi;
+using std::numbers::pi;
 }
 
 TEST(SphericalHarmonics, MatchStdSphLegendreWithCondonShortley) {

@@ -9,7 +9,7 @@
 using namespace granular::analysis;
 
 namespace {
-const double pi = std::numbers::pi;
+using std::numbers::pi;
 }
 
 TEST(Stft, SteadySinusoidHasItsAmplitude) {

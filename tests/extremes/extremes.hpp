@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,14 @@
 namespace granular::extremes {
 
 inline constexpr double kOverlapLimit = 1e-9;  // sigma
+
+// The gas of the restitution and friction cases: its grains (at phi 0.4),
+// the collisions an elastic case runs, and an inelastic one's: a cooling gas
+// is at 1e-10 of its energy long before this; beyond, its collective flow
+// makes collisions rare among the events.
+inline constexpr int kGasGrains = 500;
+inline constexpr std::uint64_t kGasCollisions = 300000;
+inline constexpr std::uint64_t kGasCooling = 100000;
 
 inline std::string short_number(double x) {
   std::ostringstream s;

@@ -9,10 +9,6 @@ using namespace granular::extremes;
 
 namespace {
 
-constexpr int kGrains = 500;
-constexpr std::uint64_t kCollisions = 300000;
-constexpr std::uint64_t kCooling = 100000;  // see restitution_test.cpp
-
 struct Case {
   double mu, beta0, e;
 };
@@ -22,8 +18,8 @@ std::string label(const Case& c) {
          ", beta0 = " + short_number(c.beta0);
 }
 
-Result run(const Case& c, Row& row, std::uint64_t collisions = kCollisions) {
-  nlohmann::json j = periodic(kGrains, 0.4, c.e);
+Result run(const Case& c, Row& row, std::uint64_t collisions = kGasCollisions) {
+  nlohmann::json j = periodic(kGasGrains, 0.4, c.e);
   j["collision"]["friction"] = c.mu;
   j["collision"]["beta0"] = c.beta0;
   const Scene scene = scene_from_json(j, "<extremes>");
@@ -31,7 +27,7 @@ Result run(const Case& c, Row& row, std::uint64_t collisions = kCollisions) {
   const Result r = run_checked(scene, w, collisions);
   expect_invariants(r);
   EXPECT_LT(r.energy_rise, 1e-12) << "a collision added energy";
-  row.set_grains(kGrains);
+  row.set_grains(kGasGrains);
   return r;
 }
 
@@ -93,7 +89,7 @@ TEST(Friction, LargeMuSticksAndSlidesWhenGrazing) {
 TEST(Friction, LargeMuStickingWithoutTangentialRestitutionCools) {
   const Case c{10.0, 0.0, 1.0};
   Row row(label(c));
-  const Result r = run(c, row, kCooling);
+  const Result r = run(c, row, kGasCooling);
   EXPECT_LT(r.energy_drift, -0.5);
   row.set(r, "cools to " + short_number(1 + r.energy_drift) + " of E0");
 }
@@ -101,15 +97,15 @@ TEST(Friction, LargeMuStickingWithoutTangentialRestitutionCools) {
 TEST(Friction, LargeMuInelasticWithTcCools) {
   const Case c{10.0, 0.0, 0.5};
   Row row(label(c) + ", tc 1e-5 s");
-  nlohmann::json j = periodic(kGrains, 0.4, c.e);
+  nlohmann::json j = periodic(kGasGrains, 0.4, c.e);
   j["collision"]["friction"] = c.mu;
   j["collision"]["beta0"] = c.beta0;
   j["collision"]["tc"] = 1e-5;
   const Scene scene = scene_from_json(j, "<extremes>");
   World w = initial_world(scene);
-  const Result r = run_checked(scene, w, kCooling);
+  const Result r = run_checked(scene, w, kGasCooling);
   expect_invariants(r);
   EXPECT_LT(r.energy_rise, 1e-12);
   EXPECT_LT(r.energy_drift, -0.5);
-  row.set(r, "cools to " + short_number(1 + r.energy_drift) + " of E0", std::to_string(kGrains));
+  row.set(r, "cools to " + short_number(1 + r.energy_drift) + " of E0", std::to_string(kGasGrains));
 }

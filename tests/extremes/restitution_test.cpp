@@ -13,17 +13,12 @@ using granular::testing::write_scene;
 
 namespace {
 
-constexpr int kGrains = 500;
 constexpr double kPhi = 0.4;
-constexpr std::uint64_t kCollisions = 300000;
-// A cooling gas is at 1e-10 of its energy long before this; beyond, its
-// collective flow makes collisions rare among the events.
-constexpr std::uint64_t kCooling = 100000;
 // About 1/500 of the initial mean free time of the gas above (5e-3 s).
 constexpr double kTc = 1e-5;
 
 Scene gas(double e, bool tc) {
-  nlohmann::json j = periodic(kGrains, kPhi, e);
+  nlohmann::json j = periodic(kGasGrains, kPhi, e);
   if (tc) j["collision"]["tc"] = kTc;
   return scene_from_json(j, "<extremes>");
 }
@@ -37,11 +32,11 @@ void inelastic(double e, bool tc) {
   Row row(label(e, tc));
   const Scene scene = gas(e, tc);
   World w = initial_world(scene);
-  const Result r = run_checked(scene, w, kCooling);
+  const Result r = run_checked(scene, w, kGasCooling);
   expect_invariants(r);
   EXPECT_LT(r.energy_rise, 1e-12) << "an inelastic collision added energy";
   EXPECT_LT(r.energy_drift, -0.5) << "a gas with e = " << e << " should have cooled over 200 collisions per grain";
-  row.set(r, "cooled to " + short_number(1 + r.energy_drift) + " of E0", std::to_string(kGrains));
+  row.set(r, "cooled to " + short_number(1 + r.energy_drift) + " of E0", std::to_string(kGasGrains));
 }
 
 }  // namespace
@@ -51,10 +46,10 @@ TEST(Restitution, ElasticKeepsEnergy) {
     Row row(label(1.0, tc));
     const Scene scene = gas(1.0, tc);
     World w = initial_world(scene);
-    const Result r = run_checked(scene, w, kCollisions);
+    const Result r = run_checked(scene, w, kGasCollisions);
     expect_invariants(r);
     EXPECT_LT(std::abs(r.energy_drift), 1e-10);
-    row.set(r, "energy conserved", std::to_string(kGrains));
+    row.set(r, "energy conserved", std::to_string(kGasGrains));
   }
 }
 
@@ -62,13 +57,13 @@ TEST(Restitution, NearlyElasticLosesAlmostNothing) {
   Row row(label(1 - 1e-12, false));
   const Scene scene = gas(1 - 1e-12, false);
   World w = initial_world(scene);
-  const Result r = run_checked(scene, w, kCollisions);
+  const Result r = run_checked(scene, w, kGasCollisions);
   expect_invariants(r);
   EXPECT_LT(r.energy_rise, 1e-12);
   // Each collision keeps all but ~1e-12 of the pair's normal energy.
   EXPECT_LT(r.energy_drift, 1e-12);
   EXPECT_GT(r.energy_drift, -1e-8);
-  row.set(r, "energy drift within round-off of the 1e-12 loss", std::to_string(kGrains));
+  row.set(r, "energy drift within round-off of the 1e-12 loss", std::to_string(kGasGrains));
 }
 
 TEST(Restitution, HalfCoolsWithoutTc) { inelastic(0.5, false); }
@@ -88,14 +83,14 @@ static granular::testing::Outcome run_to_collapse(const std::filesystem::path& d
 TEST(Restitution, PointOneWithoutTcStopsWithTheTcMessage) {
   Row row(label(0.1, false) + " (programs)");
   const auto dir = scratch("extremes-collapse");
-  nlohmann::json j = periodic(kGrains, kPhi, 0.1);
+  nlohmann::json j = periodic(kGasGrains, kPhi, 0.1);
   const auto o = run_to_collapse(dir, j);
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find("/collision/tc"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("inelastic collapse"), std::string::npos) << o.err;
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "run.h5"));
-  row.set_grains(kGrains);
+  row.set_grains(kGasGrains);
   const auto at = std::min(o.err.find("/collision/tc"), o.err.size());
   row.set_outcome("shear stops: \"" + o.err.substr(at, o.err.find(" at t") - at) + "\", exit " + std::to_string(o.code));
   std::filesystem::remove_all(dir);
@@ -106,7 +101,7 @@ TEST(Restitution, PointOneWithoutTcStopsWithTheTcMessage) {
 TEST(Restitution, PointOneWithTcZeroAsksForALongerTc) {
   Row row(label(0.1, false) + ", tc 0 s (programs)");
   const auto dir = scratch("extremes-collapse-tc");
-  nlohmann::json j = periodic(kGrains, kPhi, 0.1);
+  nlohmann::json j = periodic(kGasGrains, kPhi, 0.1);
   j["collision"]["tc"] = 0.0;
   const auto o = run_to_collapse(dir, j);
   EXPECT_EQ(o.code, 2) << o.err;
@@ -114,7 +109,7 @@ TEST(Restitution, PointOneWithTcZeroAsksForALongerTc) {
   EXPECT_NE(o.err.find("tc = 0 s; expected a longer collision.tc"), std::string::npos) << o.err;
   EXPECT_EQ(o.err.find("expected collision.tc, the TC model's time"), std::string::npos) << o.err;
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
-  row.set_grains(kGrains);
+  row.set_grains(kGasGrains);
   row.set_outcome("shear stops asking for a longer tc, exit " + std::to_string(o.code));
   std::filesystem::remove_all(dir);
 }
