@@ -47,7 +47,14 @@ function(granular_test_built name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE ${GRANULAR_TEST_DEFINITIONS})
   target_precompile_headers(${name} REUSE_FROM granular_test_pch)
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRANULAR_TEST_BATCH})
+  list(LENGTH ARGN sources)
+  if(sources GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRANULAR_TEST_BATCH})
+    # In a batch each source is an included file, where GCC warns of a fixture in an anonymous
+    # namespace (-Wsubobject-linkage, meant for headers); and GCC 12 inlines nlohmann-json's
+    # initializer lists differently and reports a false -Warray-bounds inside std::map.
+    target_compile_options(${name} PRIVATE -Wno-subobject-linkage -Wno-array-bounds)
+  endif()
 endfunction()
 
 function(granular_test name label)
