@@ -100,7 +100,8 @@ granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/unit ${UNIT_TESTS})
 list(TRANSFORM UNIT_TESTS REPLACE "(.+)" "unit/\\1_test.cpp" OUTPUT_VARIABLE UNIT_TESTS_SOURCES)
 granular_test(unit_tests unit ${UNIT_TESTS_SOURCES})
 
-set(PHYSICS_TESTS cooling elastic_gas lees_edwards memory memory_long robustness single_collision stages)
+set(PHYSICS_TESTS cooling elastic_gas lees_edwards memory memory_long packing_store robustness single_collision
+    stages)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/physics ${PHYSICS_TESTS})
 # memory_long (shear's peak memory over 128 t*, 4000 grains): label long, make test-long's, in an
 # executable of its own; the rest in one.

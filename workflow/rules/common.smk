@@ -131,6 +131,14 @@ def shear_shell(scene, out):
 
 SHEAR_SHELL = shear_shell("{input.scene}", "{output}")
 
+# initialise, with the packings shared between scenes whose packing keys agree
+# (/seed, /geometry, /grains/count, /grains/solid_fraction, /initialise: runs
+# B, C, D; a run and its calibration point) in one folder of the results
+# (engine/run/include/granular/packing_store.hpp). The tradeoff sweep makes its
+# own: it measures what each packing costs.
+PACKINGS = f"{RES}/packings"
+INITIALISE_SHELL = f"{{params.prog}} --config {{input.scene}} --out {{output}} --packings {PACKINGS} > {{log}} 2>&1"
+
 
 def prog(name):
     return f"{BIN}/{name}"

@@ -42,7 +42,7 @@ rule initialise:
         runtime=lambda wc: 240 if _paper(wc) else 20,
         mem_mb=2000,
     shell:
-        "{params.prog} --config {input.scene} --out {output} > {log} 2>&1"
+        INITIALISE_SHELL
 
 
 # A killed shear leaves <run.h5>.checkpoint (every run.checkpoint_seconds and

@@ -50,7 +50,7 @@ rule study_initialise:
     params:
         prog=prog("initialise"),
     shell:
-        "{params.prog} --config {input.scene} --out {output} > {log} 2>&1"
+        INITIALISE_SHELL
 
 
 rule study_shear:

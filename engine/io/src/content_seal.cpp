@@ -229,6 +229,12 @@ std::string sha256_of_file(const std::string& path) {
   return digest.hex();
 }
 
+std::string sha256_of_text(const std::string& bytes) {
+  Digest digest;
+  digest.add(bytes.data(), bytes.size());
+  return digest.hex();
+}
+
 std::string content_digest(const h5::File& f, const std::string& object) { return walk(f, object, true); }
 
 void seal(const h5::File& f, const std::string& object) {

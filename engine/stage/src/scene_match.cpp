@@ -59,6 +59,8 @@ std::string shown(const json& scene, const std::string& pointer) {
 
 }  // namespace
 
+json scene_projection(const json& scene, const std::string& stage) { return projection(scene, scene_keys_of(stage)); }
+
 SceneKeys scene_keys_of(const std::string& stage) {
   if (stage == "initialise")
     return {{"/seed", "/geometry", "/grains/count", "/grains/solid_fraction", "/initialise"}, {}};

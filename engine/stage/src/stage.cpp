@@ -36,6 +36,10 @@ int run_stage(int argc, char** argv, const StageSpec& spec,
     app.add_option("--in", args.in, "input HDF5 written by `" + spec.input_stage + "`")->required();
   app.add_option("--out", args.out, "output HDF5 (written under a temporary name, renamed when done)")->required();
   if (spec.resumable) app.add_flag("--resume", args.resume, "continue from the checkpoint beside --out");
+  if (spec.shares_packings)
+    app.add_option("--packings", args.packings,
+                   "folder of packings shared between scenes that differ only outside the packing's keys "
+                   "(made there if absent, taken from there if present)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -100,13 +104,13 @@ h5::File open_input(const std::string& path, const std::string& stage) {
   return open_written_by(path, stage);
 }
 
-OutputLock::OutputLock(const std::string& out) : path_(out + ".lock") {
+OutputLock::OutputLock(const std::string& out, bool wait) : path_(out + ".lock") {
   while (true) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0)
       throw OutputError(out + ": --out: cannot create files beside it (" + std::strerror(errno) +
                         "); expected an existing, writable folder");
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (::flock(fd_, wait ? LOCK_EX : LOCK_EX | LOCK_NB) != 0) {
       char holder[32] = {};
       const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
       ::close(fd_);

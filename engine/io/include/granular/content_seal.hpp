@@ -23,6 +23,8 @@ std::string content_digest(const h5::File& f, const std::string& object);
 
 // Hex SHA-256 of a file's bytes (the provenance's input_sha256). Throws InputError if unreadable.
 std::string sha256_of_file(const std::string& path);
+// Hex SHA-256 of `bytes`.
+std::string sha256_of_text(const std::string& bytes);
 
 // Writes the digest of `f` (open for writing, complete) as `object`@content_sha256.
 void seal(const h5::File& f, const std::string& object);

@@ -30,6 +30,9 @@ struct SceneKeys {
 };
 SceneKeys scene_keys_of(const std::string& stage);
 
+// The part of `scene` (its JSON) that a file written by `stage` depends on.
+nlohmann::json scene_projection(const nlohmann::json& scene, const std::string& stage);
+
 // Throws InputError naming the file, /parameters@scene_json, the first
 // differing JSON pointer and both values. A file without a stored scene
 // (none is written so) is left to the other checks.

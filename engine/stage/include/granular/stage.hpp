@@ -14,11 +14,13 @@ struct StageSpec {
   std::string description;  // one paragraph for --help
   std::string input_stage;  // stage that must have written --in; empty: no --in
   bool resumable = false;  // offers --resume
+  bool shares_packings = false;  // offers --packings DIR (packing_store.hpp)
 };
 
 struct StageArgs {
   std::string config, in, out;
   bool resume = false;
+  std::string packings;  // empty: none shared
 };
 
 // Parses the flags, loads the scene, runs `body`, and maps what it throws to
@@ -33,9 +35,10 @@ h5::File open_input(const std::string& path, const std::string& stage);
 // stage runs, so that two programs given the same --out cannot clobber each
 // other (the second is refused at once). Creating the lock also shows early
 // that the output folder is there and writable. The file goes when the lock does.
+// With `wait`, the second waits for the first instead (a shared packing, packing_store.hpp).
 class OutputLock {
  public:
-  explicit OutputLock(const std::string& out);
+  explicit OutputLock(const std::string& out, bool wait = false);
   OutputLock(const OutputLock&) = delete;
   OutputLock& operator=(const OutputLock&) = delete;
   ~OutputLock();
