@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "granular/permute.hpp"
+
 namespace granular {
 
 void Neighbourhoods::reset(int particles) {
@@ -83,27 +85,16 @@ void Neighbourhoods::unlink(int i) {
 }
 
 void Neighbourhoods::renumber(const std::vector<std::int32_t>& order, const std::vector<std::int32_t>& to) {
-  ParticleArray<Sphere> moved(sphere.size());
-  decltype(list_) list(list_.size());
-  decltype(spill_) spill;
-  spill.reserve(long_lists() * static_cast<std::size_t>(chunk_slots_));
+  // Lines and spheres move in place; a long list keeps its chunk, whose number its line carries.
+  permute_in_place(order, [&](std::size_t a, std::size_t b) {
+    std::swap(sphere[a], sphere[b]);
+    std::swap_ranges(line(static_cast<int>(a)), line(static_cast<int>(a)) + kSlots, line(static_cast<int>(b)));
+  });
   for (std::size_t k = 0; k < order.size(); ++k) {
-    moved[k] = sphere[order[k]];
-    const std::span<const std::int32_t> from = of(order[k]);
-    std::int32_t* b = list.data() + k * kSlots;
-    b[0] = static_cast<std::int32_t>(from.size());
-    std::int32_t* out = b + 1;
-    if (from.size() > kInline) {  // chunks in the new storage order
-      b[1] = static_cast<std::int32_t>(spill.size() / static_cast<std::size_t>(chunk_slots_));
-      spill.resize(spill.size() + static_cast<std::size_t>(chunk_slots_));
-      out = spill.data() + spill.size() - static_cast<std::size_t>(chunk_slots_);
-    }
-    for (const std::int32_t e : from) *out++ = Near::pack(to[Near::partner(e)], Near::image(e));
+    std::int32_t* e = entries(static_cast<int>(k));
+    for (std::int32_t* end = e + line(static_cast<int>(k))[0]; e != end; ++e)
+      *e = Near::pack(to[Near::partner(*e)], Near::image(*e));
   }
-  sphere = std::move(moved);
-  list_ = std::move(list);
-  spill_ = std::move(spill);
-  free_ = -1;
 }
 
 std::size_t Neighbourhoods::long_lists() const {

@@ -34,6 +34,7 @@
 #include "granular/geometry.hpp"
 #include "granular/neighbourhoods.hpp"
 #include "granular/observers.hpp"
+#include "granular/permute.hpp"
 #include "granular/prediction.hpp"
 
 namespace granular {
@@ -313,15 +314,13 @@ void Engine<Rule, Observers, kSliding>::reorder() {
       for (const std::int32_t i : cells_.members(c))
         if (state_.is_wall(i) == walls) order.push_back(i);
   for (int k = 0; k < n; ++k) to[order[k]] = k;
-  ParticleArray<Flight> flight(flight_.size());
   std::vector<Event> events(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
-    flight[k] = flight_[order[k]];
     keys[k] = id(order[k]);
     events[k] = queue_.event(order[k]);
     if (events[k].kind == EventKind::Pair) events[k].partner = to[events[k].partner];
   }
-  flight_ = std::move(flight);
+  permute_in_place(order, [&](std::size_t a, std::size_t b) { std::swap(flight_[a], flight_[b]); });
   near_.renumber(order, to);
   cells_.renumber(order, to);
   queue_.rebuild(std::move(events), std::move(keys));
