@@ -5,7 +5,6 @@
 #include <iostream>
 #include <optional>
 
-#include "granular/h5md_io.hpp"
 #include "granular/packing.hpp"
 #include "granular/packing_store.hpp"
 #include "granular/stage.hpp"
@@ -39,13 +38,7 @@ int main(int argc, char** argv) {
     auto write = [&](const std::string& out, const Packed& p) {
       StageArgs to = args;
       to.out = out;
-      write_output(to, scene, "initialise", [&](const h5::File& f) {
-        write_state_frame(f, scene, p.world.state, 0.0, 0.0);
-        h5::make_group(f, "/packing");
-        h5::write_attr(f, "/packing", "collisions", static_cast<std::int64_t>(p.report.collisions));
-        h5::write_attr(f, "/packing", "largest_overlap", p.report.largest_overlap);
-        h5::write_attr(f, "/packing", "rescales", static_cast<std::int64_t>(p.report.rescales));
-      });
+      write_output(to, scene, "initialise", [&](const h5::File& f) { write_packed(f, scene, p); });
     };
     std::optional<PackingStore> store;
     if (!args.packings.empty()) store.emplace(args.packings, scene);

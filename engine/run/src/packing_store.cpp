@@ -24,6 +24,14 @@ std::string entry_of(const std::string& folder, const Scene& scene) {
 
 }  // namespace
 
+void write_packed(const h5::File& f, const Scene& scene, const Packed& p) {
+  write_state_frame(f, scene, p.world.state, 0.0, 0.0);
+  h5::make_group(f, "/packing");
+  h5::write_attr(f, "/packing", "collisions", static_cast<std::int64_t>(p.report.collisions));
+  h5::write_attr(f, "/packing", "largest_overlap", p.report.largest_overlap);
+  h5::write_attr(f, "/packing", "rescales", static_cast<std::int64_t>(p.report.rescales));
+}
+
 PackingStore::PackingStore(const std::string& folder, const Scene& scene)
     : entry_(entry_of(folder, scene)), lock_(entry_, true) {}
 

@@ -10,6 +10,7 @@
 // a second initialise of the same packing waits for the first, then takes it.
 #include <string>
 
+#include "granular/h5.hpp"
 #include "granular/packing.hpp"
 #include "granular/stage.hpp"
 #include "granular/world.hpp"
@@ -20,6 +21,11 @@ struct Packed {
   World world;
   PackingReport report;
 };
+
+// An init.h5's contents, written into `f` and read back: the grains and walls
+// at time 0 and the report under /packing. Both directions are here, so the
+// layout has one definition.
+void write_packed(const h5::File& f, const Scene& scene, const Packed& p);
 
 class PackingStore {
  public:
