@@ -27,11 +27,12 @@ namespace granular::extremes {
 
 inline constexpr double kOverlapLimit = 1e-9;  // sigma
 
-// The gas of the restitution and friction cases: its grains (at phi 0.4),
-// the collisions an elastic case runs, and an inelastic one's: a cooling gas
-// is at 1e-10 of its energy long before this; beyond, its collective flow
-// makes collisions rare among the events.
+// The gas of the restitution and friction cases: its grains and solid
+// fraction, the collisions an elastic case runs, and an inelastic one's: a
+// cooling gas is at 1e-10 of its energy long before this; beyond, its
+// collective flow makes collisions rare among the events.
 inline constexpr int kGasGrains = 500;
+inline constexpr double kGasPhi = 0.4;
 inline constexpr std::uint64_t kGasCollisions = 300000;
 inline constexpr std::uint64_t kGasCooling = 100000;
 

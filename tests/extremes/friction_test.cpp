@@ -19,7 +19,7 @@ std::string label(const Case& c) {
 }
 
 Result run(const Case& c, Row& row, std::uint64_t collisions = kGasCollisions) {
-  nlohmann::json j = periodic(kGasGrains, 0.4, c.e);
+  nlohmann::json j = periodic(kGasGrains, kGasPhi, c.e);
   j["collision"]["friction"] = c.mu;
   j["collision"]["beta0"] = c.beta0;
   const Scene scene = scene_from_json(j, "<extremes>");
@@ -97,7 +97,7 @@ TEST(Friction, LargeMuStickingWithoutTangentialRestitutionCools) {
 TEST(Friction, LargeMuInelasticWithTcCools) {
   const Case c{10.0, 0.0, 0.5};
   Row row(label(c) + ", tc 1e-5 s");
-  nlohmann::json j = periodic(kGasGrains, 0.4, c.e);
+  nlohmann::json j = periodic(kGasGrains, kGasPhi, c.e);
   j["collision"]["friction"] = c.mu;
   j["collision"]["beta0"] = c.beta0;
   j["collision"]["tc"] = 1e-5;

@@ -13,12 +13,11 @@ using granular::testing::write_scene;
 
 namespace {
 
-constexpr double kPhi = 0.4;
 // About 1/500 of the initial mean free time of the gas above (5e-3 s).
 constexpr double kTc = 1e-5;
 
 Scene gas(double e, bool tc) {
-  nlohmann::json j = periodic(kGasGrains, kPhi, e);
+  nlohmann::json j = periodic(kGasGrains, kGasPhi, e);
   if (tc) j["collision"]["tc"] = kTc;
   return scene_from_json(j, "<extremes>");
 }
@@ -83,7 +82,7 @@ static granular::testing::Outcome run_to_collapse(const std::filesystem::path& d
 TEST(Restitution, PointOneWithoutTcStopsWithTheTcMessage) {
   Row row(label(0.1, false) + " (programs)");
   const auto dir = scratch("extremes-collapse");
-  nlohmann::json j = periodic(kGasGrains, kPhi, 0.1);
+  nlohmann::json j = periodic(kGasGrains, kGasPhi, 0.1);
   const auto o = run_to_collapse(dir, j);
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find("/collision/tc"), std::string::npos) << o.err;
@@ -101,7 +100,7 @@ TEST(Restitution, PointOneWithoutTcStopsWithTheTcMessage) {
 TEST(Restitution, PointOneWithTcZeroAsksForALongerTc) {
   Row row(label(0.1, false) + ", tc 0 s (programs)");
   const auto dir = scratch("extremes-collapse-tc");
-  nlohmann::json j = periodic(kGasGrains, kPhi, 0.1);
+  nlohmann::json j = periodic(kGasGrains, kGasPhi, 0.1);
   j["collision"]["tc"] = 0.0;
   const auto o = run_to_collapse(dir, j);
   EXPECT_EQ(o.code, 2) << o.err;
