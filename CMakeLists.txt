@@ -42,8 +42,19 @@ endif()
 # The schema is compiled in, so a program never depends on where it is run from.
 set(GRANULAR_SCHEMA ${CMAKE_SOURCE_DIR}/config/scene.schema.json)
 
+# A unity build: this many sources a translation unit, so the headers and templates they share
+# (nlohmann-json above all) are compiled once a batch (docs/PERFORMANCE.md, "make test's build");
+# 1 while editing one source. For the libraries granular_io, granular_stage, granular_run and
+# granular_analysis, and the multi-source test executables (tests/CMakeLists.txt). Not for
+# granular_core and the engines (granular_run's shear_rule_*.cpp): their hot code keeps the
+# translation units it was benchmarked in, and the engines compile side by side.
+set(GRANULAR_UNITY_BATCH 8 CACHE STRING "sources compiled as one translation unit")
+
 add_subdirectory(engine)
 add_subdirectory(analysis)
+foreach(t granular_io granular_stage granular_run granular_analysis)
+  set_target_properties(${t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRANULAR_UNITY_BATCH})
+endforeach()
 
 # nlohmann-json (scene.hpp includes it, so nearly every source parses it),
 # Eigen and the standard headers, compiled once into one precompiled header

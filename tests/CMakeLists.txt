@@ -11,9 +11,6 @@ add_dependencies(test-programs initialise shear measure-gr measure-order spectra
 # standard library), compiled once into one precompiled header that each test
 # executable reuses: the definitions and flags must match the tests', so the
 # holder links what they link and gets their definitions.
-# A unity build of the test executables: this many sources a translation unit, so the GoogleTest and
-# nlohmann-json templates are compiled once a batch (docs/PERFORMANCE.md); 1 while editing one test.
-set(GRANULAR_TEST_BATCH 8 CACHE STRING "test sources compiled as one translation unit")
 set(GRANULAR_TEST_DEFINITIONS GRANULAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GRANULAR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "// holds the tests' precompiled header\n")
 add_library(granular_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
@@ -49,7 +46,7 @@ function(granular_test_built name)
   target_precompile_headers(${name} REUSE_FROM granular_test_pch)
   list(LENGTH ARGN sources)
   if(sources GREATER 1)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRANULAR_TEST_BATCH})
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${GRANULAR_UNITY_BATCH})
     # In a batch each source is an included file, where GCC warns of a fixture in an anonymous
     # namespace (-Wsubobject-linkage, meant for headers); and GCC 12 inlines nlohmann-json's
     # initializer lists differently and reports a false -Warray-bounds inside std::map.

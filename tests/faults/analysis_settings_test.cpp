@@ -16,13 +16,13 @@ using nlohmann::json;
 
 namespace {
 
-json good_scene() { return small_couette_measured("analysis", 3, 400, 0.05); }
+json analysed_scene() { return small_couette_measured("analysis", 3, 400, 0.05); }
 
 class AnalysisSettings : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = scratch("analysis-settings");
-    const std::string good = write_scene(dir_, good_scene()).string(), d = dir_.string();
+    const std::string good = write_scene(dir_, analysed_scene()).string(), d = dir_.string();
     ASSERT_EQ(program(dir_, "initialise", "--config " + good + " --out " + d + "/init.h5").code, 0);
     ASSERT_EQ(program(dir_, "shear", "--config " + good + " --in " + d + "/init.h5 --out " + d + "/run.h5").code, 0);
   }
@@ -54,7 +54,7 @@ class AnalysisSettings : public ::testing::Test {
     refused_ += o.code == 2;
   }
   static void setting(const std::string& stage, const std::string& name, const std::string& pointer, const json& value) {
-    const std::string config = write_scene(dir_, with(good_scene(), pointer, value), name + ".json").string();
+    const std::string config = write_scene(dir_, with(analysed_scene(), pointer, value), name + ".json").string();
     expect_refused(stage, name, config, dir_ / "run.h5", pointer);
   }
 
@@ -103,7 +103,8 @@ TEST_F(AnalysisSettings, HdfFuzzerCase1312IntegerPositionsWithACappedRStarMax) {
     const auto r = h5_values<double>(f, "/particles/grains/position/value", &dims);
     h5_replace(f, "/particles/grains/position/value", std::vector<std::int64_t>(r.begin(), r.end()), dims);
   });
-  const std::string config = write_scene(dir_, with(good_scene(), "/analysis/gr/r_star_max", 50), "capped.json").string();
+  const std::string config =
+      write_scene(dir_, with(analysed_scene(), "/analysis/gr/r_star_max", 50), "capped.json").string();
   expect_refused("measure-gr", "int64-capped", config, ints, "/particles/grains/position/value");
 }
 

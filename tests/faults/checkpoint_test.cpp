@@ -18,7 +18,7 @@ using nlohmann::json;
 
 namespace {
 
-json scene() {
+json observed_scene() {
   json j = small_couette("checkpoint", 4, 400, 0.45, 300);
   j["run"]["snapshots"] = {{"t_star", {0.2}}};
   j["run"]["trajectory"] = {{"t_star", 0.1}};
@@ -30,7 +30,7 @@ class Checkpoints : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = scratch("checkpoint");
-    scene_ = write_scene(dir_, scene()).string();
+    scene_ = write_scene(dir_, observed_scene()).string();
     init_ = (dir_ / "init.h5").string();
     ASSERT_EQ(program(dir_, "initialise", "--config " + scene_ + " --out " + init_).code, 0);
     // A checkpoint to spoil: the run stopped by SIGINT after a moment.
@@ -180,7 +180,7 @@ TEST_F(Checkpoints, NaNIsADamagedCheckpointNotACollapse) {
 TEST_F(Checkpoints, ResumeWithoutACheckpointSaysSo) {
   const fs::path folder = dir_ / "none";
   fs::create_directories(folder);
-  json short_scene = scene();
+  json short_scene = observed_scene();
   short_scene["run"]["end"] = {{"t_star", 1}};
   const std::string config = write_scene(folder, short_scene, "short.json").string();
   const auto o = program(

@@ -26,7 +26,7 @@ namespace {
 
 // Several seconds of shear (long enough for eight kills 0.1 to 0.6 s apart
 // on a fast engine), with a checkpoint every 0.1 s.
-json scene(int seed = 5) {
+json killable_scene(int seed = 5) {
   return {{"name", "faults"},
           {"seed", seed},
           {"geometry",
@@ -63,7 +63,7 @@ class Faults : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = scratch("faults");
-    scene_ = write_scene(dir_, scene()).string();
+    scene_ = write_scene(dir_, killable_scene()).string();
     init_ = (dir_ / "init.h5").string();
     reference_ = (dir_ / "reference.run.h5").string();
     ASSERT_EQ(program(dir_, "initialise", "--config " + scene_ + " --out " + init_).code, 0);
@@ -200,7 +200,7 @@ TEST_F(Faults, TwoRunsInOneFolderDoNotClobberEachOther) {
   const fs::path folder = dir_ / "shared";
   fs::create_directories(folder);
   // Another scene beside the first, both run at once into the same folder.
-  const std::string other = write_scene(folder, scene(6), "other.json").string();
+  const std::string other = write_scene(folder, killable_scene(6), "other.json").string();
   const std::string f = folder.string();
   ASSERT_EQ(shell(kBin + "/initialise --config " + other + " --out " + f + "/other.init.h5 2>/dev/null"), 0);
   const std::string a = kBin + "/shear " + shear_args(folder / "a.run.h5");
