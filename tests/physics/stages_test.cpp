@@ -92,9 +92,10 @@ TEST(Stages, BadScenesAreRefusedWithExitTwoAndNoOutput) {
 TEST(Stages, SameSeedSameBitsAndResumeEqualsUninterrupted) {
   fs::path dir = scratch("bits");
   json j = couette();
-  // Long enough (4.7 CPU s on this machine) that both SIGINTs, 1 s into a run each, come before
-  // its end, with room for an engine twice as fast (at 20 t* and 1.5 s they raced with the end).
-  j["run"]["end"] = {{"t_star", 30}};
+  // Long enough (1.9 CPU s on this machine) that both SIGINTs, 0.25 s into a run each, come
+  // before its end, with room for an engine twice as fast (at 20 t* and 1.5 s a SIGINT each,
+  // 3.1 CPU s, the second raced with the end). A SIGINT under load comes earlier in the run, not later.
+  j["run"]["end"] = {{"t_star", 12}};
   j["run"]["checkpoint_seconds"] = 0.2;
   fs::path scene = write_scene(dir, j);
   const std::string s = scene.string(), d = dir.string();
@@ -107,10 +108,10 @@ TEST(Stages, SameSeedSameBitsAndResumeEqualsUninterrupted) {
   // Stopped twice by SIGINT, resumed each time.
   const std::string resume = kBin + "/shear --config " + s + " --in " + d + "/a.init.h5 --out " + d +
                              "/c.run.h5 --resume";
-  EXPECT_EQ(shell("timeout --preserve-status -s INT 1 " + resume + " 2>/dev/null"), 130);
+  EXPECT_EQ(shell("timeout --preserve-status -s INT 0.25 " + resume + " 2>/dev/null"), 130);
   EXPECT_FALSE(fs::exists(dir / "c.run.h5"));
   EXPECT_TRUE(fs::exists(dir / "c.run.h5.checkpoint"));
-  EXPECT_EQ(shell("timeout --preserve-status -s INT 1 " + resume + " 2>/dev/null"), 130);
+  EXPECT_EQ(shell("timeout --preserve-status -s INT 0.25 " + resume + " 2>/dev/null"), 130);
   ASSERT_EQ(shell(resume + " 2>/dev/null"), 0);
   EXPECT_FALSE(fs::exists(dir / "c.run.h5.checkpoint"));
   EXPECT_TRUE(same_results(dir / "a.run.h5", dir / "c.run.h5"));
@@ -198,7 +199,7 @@ TEST(Stages, LeesEdwardsResumeEqualsUninterrupted) {
             {"grains", {{"count", 600}, {"solid_fraction", 0.4}}},
             {"collision", {{"restitution", 0.9}}},
             {"run",
-             {{"end", {{"t_star", 400}}},
+             {{"end", {{"t_star", 100}}},  // 1 CPU s: four times the SIGINT's 0.25 s
               {"sample", {{"t_star", 0.1}}},
               {"free_times", {{"t_star", 5}}},
               {"checkpoint_seconds", 0.2}}}};
@@ -207,14 +208,14 @@ TEST(Stages, LeesEdwardsResumeEqualsUninterrupted) {
   ASSERT_EQ(shell(kBin + "/initialise --config " + s + " --out " + d + "/init.h5 2>/dev/null"), 0);
   ASSERT_EQ(shell(kBin + "/shear --config " + s + " --in " + d + "/init.h5 --out " + d + "/a.run.h5 2>/dev/null"), 0);
   const std::string resume = kBin + "/shear --config " + s + " --in " + d + "/init.h5 --out " + d + "/c.run.h5 --resume";
-  EXPECT_EQ(shell("timeout --preserve-status -s INT 1 " + resume + " 2>/dev/null"), 130);
+  EXPECT_EQ(shell("timeout --preserve-status -s INT 0.25 " + resume + " 2>/dev/null"), 130);
   EXPECT_TRUE(fs::exists(dir / "c.run.h5.checkpoint"));
   ASSERT_EQ(shell(resume + " 2>/dev/null"), 0);
   EXPECT_TRUE(same_results(dir / "a.run.h5", dir / "c.run.h5"));
   using namespace granular;
   h5::Dims dims;
   h5::read<double>(h5::File::open(d + "/a.run.h5"), "/observables/stress_tensor/value", &dims);
-  EXPECT_EQ(dims, (h5::Dims{4000, 3, 3}));
+  EXPECT_EQ(dims, (h5::Dims{1000, 3, 3}));
 }
 
 TEST(Stages, StillWallsElasticConserveEnergyInelasticCools) {
