@@ -62,14 +62,17 @@ def figure(**kw):
 def save(fig, paths, note=None):
     """Save the figure to each of `paths` (PNG, PDF); `note` (e.g. windows clipped on a reduced run)
     goes bottom-left."""
+    renderer = fig.canvas.get_renderer()
     if note:
         # Below everything drawn (tick labels, x label, a legend under the axes), never over it:
         # hang the note under the tight box of what is already there.
-        bottom = fig.get_tightbbox(fig.canvas.get_renderer()).y0 / fig.get_figheight()
+        bottom = fig.get_tightbbox(renderer).y0 / fig.get_figheight()
         fig.text(0.01, bottom - 0.01, note, fontsize=7, color="0.4", ha="left", va="top")
+    # The tight box once, for both files (bbox_inches="tight" would draw the figure again for each).
+    box = fig.get_tightbbox(renderer).padded(plt.rcParams["savefig.pad_inches"])
     for path in paths:
         os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-        fig.savefig(path, bbox_inches="tight")
+        fig.savefig(path, bbox_inches=box)
     plt.close(fig)
 
 
