@@ -21,7 +21,12 @@ if(GRANULAR_NATIVE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# HDF5 linked statically, and no library a program does not call: libhdf5.so pulls in libcurl and
+# some 25 libraries behind it, whose pages fault in at every start (23 ms a start, 8 ms without;
+# docs/PERFORMANCE.md, "make test's build"). Debian's libhdf5-dev has the archive.
+set(HDF5_USE_STATIC_LIBRARIES ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
+add_link_options(-Wl,--as-needed)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(valijson REQUIRED)
 find_package(CLI11 REQUIRED)
