@@ -22,15 +22,6 @@ set(GRANULAR_TEST_HEADERS
   <functional> <limits> <map> <numbers> <optional> <random> <set> <sstream> <string> <thread> <vector>)
 target_precompile_headers(granular_test_pch PRIVATE ${GRANULAR_TEST_HEADERS})
 
-# The same at -O0, for the suites that only start the programs and read
-# their files (tests/faults): half the compile time, nothing slower that counts.
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_O0.cpp CONTENT "// holds the -O0 tests' precompiled header\n")
-add_library(granular_test_pch_O0 OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_O0.cpp)
-target_link_libraries(granular_test_pch_O0 PRIVATE granular_run granular_analysis GTest::gtest)
-target_compile_definitions(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_DEFINITIONS})
-target_compile_options(granular_test_pch_O0 PRIVATE -O0)
-target_precompile_headers(granular_test_pch_O0 PRIVATE ${GRANULAR_TEST_HEADERS})
-
 # One test executable (one a folder: a link each, not one a file): its sources, the libraries, the shared precompiled header.
 function(granular_test_executable name)
   granular_test_built(${name} ${ARGN})

@@ -1,9 +1,9 @@
-# Bad input and faults (label: faults): one executable, built as a unity
-# build; each file's suites are one ctest test, one process
-# (--gtest_filter), since their cases share files made once and count what
-# they tried. A filter that selects nothing fails the test. They only start
-# the programs and read files: compiled at -O0, with the -O0 precompiled
-# header (tests/CMakeLists.txt).
+# Bad input and faults (label: faults): one executable; each file's suites
+# are one ctest test, one process (--gtest_filter), since their cases share
+# files made once and count what they tried. A filter that selects nothing
+# fails the test. They only start the programs and read files, so all nine
+# compile as one translation unit at -O0, without a precompiled header: 9 s,
+# against 23 for two batches and an -O0 header of their own.
 set(FAULTS_TESTS bad_input faults fuzz_regressions outputs checkpoint initial_geometry scene_refusals
                  analysis_settings scene_mismatch)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR} ${FAULTS_TESTS})
@@ -11,7 +11,10 @@ list(TRANSFORM FAULTS_TESTS APPEND _test.cpp OUTPUT_VARIABLE FAULTS_SOURCES)
 granular_test_executable(faults_tests ${FAULTS_SOURCES})
 target_link_libraries(faults_tests PRIVATE granular_extremes)
 target_compile_options(faults_tests PRIVATE -O0)
-set_target_properties(faults_tests PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM granular_test_pch_O0)
+set_target_properties(faults_tests PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
+if(GRANULAR_UNITY_BATCH GREATER 1)
+  set_target_properties(faults_tests PROPERTIES UNITY_BUILD_BATCH_SIZE 0)  # 0: all in one
+endif()
 add_dependencies(faults_tests initialise shear measure-gr measure-order spectra)
 foreach(t ${FAULTS_TESTS})
   # The suites the file declares, read from its TEST and TEST_F lines (so an edit reconfigures).

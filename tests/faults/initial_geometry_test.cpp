@@ -17,7 +17,7 @@ using nlohmann::json;
 
 namespace {
 
-json scene() { return small_couette("geometry", 9, 300, 0.35, 3); }
+json geometry_scene() { return small_couette("geometry", 9, 300, 0.35, 3); }
 
 const std::string kPositions = "/particles/grains/position/value";
 
@@ -25,7 +25,7 @@ class InitialGeometry : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = scratch("initial-geometry");
-    scene_ = write_scene(dir_, scene()).string();
+    scene_ = write_scene(dir_, geometry_scene()).string();
     ASSERT_EQ(program(dir_, "initialise", "--config " + scene_ + " --out " + (dir_ / "init.h5").string()).code, 0);
     sigma_ = granular::h5::read_attr_double(granular::h5::File::open((dir_ / "init.h5").string()), "/particles/grains",
                                             "diameter");

@@ -14,13 +14,13 @@ using nlohmann::json;
 
 namespace {
 
-json scene() { return small_couette_measured("mismatch", 8, 300, 0.05); }
+json base_scene() { return small_couette_measured("mismatch", 8, 300, 0.05); }
 
 class SceneMismatch : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = scratch("scene-mismatch");
-    const std::string good = write_scene(dir_, scene()).string(), d = dir_.string();
+    const std::string good = write_scene(dir_, base_scene()).string(), d = dir_.string();
     ASSERT_EQ(program(dir_, "initialise", "--config " + good + " --out " + d + "/init.h5").code, 0);
     ASSERT_EQ(program(dir_, "shear", "--config " + good + " --in " + d + "/init.h5 --out " + d + "/run.h5").code, 0);
   }
@@ -37,7 +37,7 @@ class SceneMismatch : public ::testing::Test {
   static void expect_refused(const std::string& stage, const std::string& in, const std::string& pointer,
                              const json& value) {
     ++tried_;
-    const auto o = run(stage, with(scene(), pointer, value), in, "refused");
+    const auto o = run(stage, with(base_scene(), pointer, value), in, "refused");
     EXPECT_EQ(o.code, 2) << stage << " " << pointer << "\n" << o.err;
     EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
     EXPECT_NE(o.err.find(in + ": /parameters@scene_json: " + pointer + " is "), std::string::npos) << o.err;
@@ -46,7 +46,7 @@ class SceneMismatch : public ::testing::Test {
   }
   static void expect_accepted(const std::string& stage, const std::string& in, const std::string& pointer,
                               const json& value) {
-    const auto o = run(stage, with(scene(), pointer, value), in, "accepted");
+    const auto o = run(stage, with(base_scene(), pointer, value), in, "accepted");
     EXPECT_EQ(o.code, 0) << stage << " " << pointer << "\n" << o.err;
   }
 
