@@ -22,7 +22,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # HDF5 linked statically, and no library a program does not call: libhdf5.so pulls in libcurl and
-# some 25 libraries behind it, whose pages fault in at every start (23 ms a start, 8 ms without;
+# some 25 libraries behind it, whose pages fault in at every start (21 ms a start, 11 ms without;
 # docs/PERFORMANCE.md, "make test's build"). Debian's libhdf5-dev has the archive.
 set(HDF5_USE_STATIC_LIBRARIES ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
