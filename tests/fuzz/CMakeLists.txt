@@ -44,9 +44,9 @@ if(GRANULAR_FUZZ)
   add_custom_target(scene-fuzzer ALL DEPENDS ${fuzzer})
   add_dependencies(test-programs scene-fuzzer)
   # A fixed number of inputs and a fixed seed, so a clean build tries the same inputs on any
-  # machine and a failure repeats with the same command: 200000, 23 s on an idle core here (cover
-  # 4855; the minute this replaced reached 4900 to 4915 with 260000 to 350000 inputs under make
-  # test's load). A long campaign: the same command with -runs=-1 -max_total_time=3600 -seed=2.
+  # machine and a failure repeats with the same command: 200000, 23 s on an idle core here and 59 s
+  # under make test's load, the time of the minute this replaced (which tried 260000 to 350000
+  # there). A long campaign: the same command with -runs=-1 -max_total_time=3600 -seed=2.
   # New inputs go to the build tree, crashes to fuzz-artifacts/ (copy one into
   # tests/fuzz/regressions/ when fixed).
   add_test(NAME fuzz_scene_parser
@@ -56,7 +56,7 @@ if(GRANULAR_FUZZ)
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-artifacts/
                    ${CMAKE_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions ${CMAKE_SOURCE_DIR}/config/scenes)
-  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 300 COST 40)
+  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 600 COST 60)
   # --help prints the usage and stops (libFuzzer alone would take it for a corpus and fuzz).
   add_test(NAME fuzz_scene_fuzzer_help COMMAND ${fuzzer} --help)
   set_tests_properties(fuzz_scene_fuzzer_help PROPERTIES LABELS fuzz TIMEOUT 10
