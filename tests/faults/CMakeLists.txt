@@ -16,9 +16,9 @@ if(GRANULAR_UNITY_BATCH GREATER 1)
   set_target_properties(faults_tests PROPERTIES UNITY_BUILD_BATCH_SIZE 0)  # 0: all in one
 endif()
 add_dependencies(faults_tests initialise shear measure-gr measure-order spectra)
+# Each file's suites are read from its TEST and TEST_F lines, so an edit to it reconfigures.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FAULTS_SOURCES})
 foreach(t ${FAULTS_TESTS})
-  # The suites the file declares, read from its TEST and TEST_F lines (so an edit reconfigures).
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${t}_test.cpp)
   file(STRINGS ${t}_test.cpp declared REGEX "^TEST(_F)?\\(")
   list(TRANSFORM declared REPLACE "^TEST(_F)?\\(([A-Za-z0-9_]+),.*" "\\2.*")
   list(REMOVE_DUPLICATES declared)
