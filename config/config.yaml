@@ -103,7 +103,7 @@ calibration:
 # against kinetic theory; le: the collision laws of `runs` in Lees-Edwards
 # shear, grains as large as in their cell; couette: `runs` between their
 # walls over solid_fraction; reading: `runs` under each reading of what the
-# paper left open (fidelity_points.py). t_star the run length, transient the
+# paper left open (granular_workflow/fidelity.py). t_star the run length, transient the
 # start left out of every average (t*).
 fidelity:
   ci:

@@ -10,19 +10,17 @@ config/scenes/ci).
 import os
 import shutil
 import subprocess
-import sys
 import time
 
 import pytest
 import yaml
+from granular_workflow.figure_list import FIGURES as _FIGURES, GAP_FIGURES  # noqa: F401 (tests import it)
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SNAKEFILE = os.path.join(ROOT, "workflow", "Snakefile")
 SNAKEMAKE = "/usr/bin/snakemake"
 RUNS = ["A", "B", "C", "D", "E", "F", "G"]
-sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
-FIGURES = list(__import__("figure_list").FIGURES)
-GAP_FIGURES = __import__("figure_list").GAP_FIGURES
+FIGURES = list(_FIGURES)
 # The ci workflow's wall time is printed and written beside the results, not
 # asserted: tests never fail on time (the budget, 5 minutes, is checked by eye).
 

@@ -1,6 +1,6 @@
 """The calibration (issue 24): where each run gives the paper's number, and the calibrated twin.
 
-The first tests feed calibration.py summaries of known curves; the last read the ci profile's
+The first tests feed granular_workflow.calibration summaries of known curves; the last read the ci profile's
 calibration.json, the twin's scenes and the report that judges both."""
 
 import json
@@ -13,16 +13,15 @@ import yaml
 
 from conftest import ROOT, RUNS
 
-import calibration as cal
-import calibration_points as cpts
+from granular_workflow import calibration
 
 CLAIMS = yaml.safe_load(open(os.path.join(ROOT, "workflow", "claims.yaml")))
-SCRIPT = os.path.join(ROOT, "workflow", "scripts", "calibration.py")
+SCRIPT = os.path.join(ROOT, "workflow", "scripts", "calibrate.py")
 PY = "/usr/bin/python3"
 
 
 def _summary(run, phi, seed, p_star=None, mft=None, drift=None):
-    return {"name": cpts.name(run, phi, seed), "seed": seed, "solid_fraction": phi, "t_star": 20.0,
+    return {"name": calibration.name(run, phi, seed), "seed": seed, "solid_fraction": phi, "t_star": 20.0,
             "collisions": 1000, "P_star": {"mean": p_star if p_star is not None else float("nan")},
             "mean_free_time": mft, "P_star_drift": drift}
 
@@ -42,7 +41,7 @@ def _fits(summaries):
                  E={"claim": "meanP_E", "solid_fraction": [0.45, 0.46]},
                  F={"claim": "meanP_F", "solid_fraction": [0.55, 0.56]},
                  A={"claim": "mft_A", "solid_fraction": [0.6, 0.605], "nearest": True})
-    return cal.calibrate(spec, CLAIMS, summaries, RUNS)
+    return calibration.calibrate(spec, CLAIMS, summaries, RUNS)
 
 
 def _others():
@@ -91,15 +90,15 @@ def test_a_scan_that_never_reaches_the_number_takes_its_nearest_point_only_when_
     assert not a["reached"] and a["phi"] == 0.605 and "never reaches" in a["notes"][0]
     spec = _spec(B={"claim": "meanP_B", "solid_fraction": [0.36, 0.37]})
     low = [_summary("B", phi, 1, 0.5) for phi in (0.36, 0.37)]
-    with pytest.raises(cpts.CalibrationError, match="never crosses the paper's 0.81"):
-        cal.calibrate(spec, CLAIMS, low, ["B"])
+    with pytest.raises(calibration.CalibrationError, match="never crosses the paper's 0.81"):
+        calibration.calibrate(spec, CLAIMS, low, ["B"])
 
 
 def test_a_flat_curve_takes_the_first_crossing_from_below_and_says_it_is_flat():
     # E-like: rises to the number, then stays within 5 % of it
     values = {0.45: 10.0, 0.46: 11.6, 0.47: 11.4, 0.48: 11.7, 0.49: 11.8, 0.5: 11.9}
     s = [_summary("E", phi, 1, v) for phi, v in values.items()]
-    out = cal.calibrate(_spec(E={"claim": "meanP_E", "solid_fraction": list(values)}), CLAIMS, s, ["E"])
+    out = calibration.calibrate(_spec(E={"claim": "meanP_E", "solid_fraction": list(values)}), CLAIMS, s, ["E"])
     e = out["E"]
     assert e["phi"] == pytest.approx(0.45 + 0.01 * 1.5 / 1.6, abs=1e-4)  # 0.4594, not a later one
     assert e["interval"][1] == 0.5 and any("flat" in n for n in e["notes"])
@@ -110,7 +109,7 @@ def test_a_curve_that_falls_back_reports_its_other_stretch():
     # E at the paper's size: up through 11.5, a peak, down as it crystallises, and back within tolerance
     values = {0.45: 10.0, 0.46: 11.2, 0.47: 12.4, 0.48: 13.5, 0.49: 14.4, 0.5: 12.0, 0.51: 12.1}
     s = [_summary("E", phi, 1, v) for phi, v in values.items()]
-    e = cal.calibrate(_spec(E={"claim": "meanP_E", "solid_fraction": list(values)}), CLAIMS, s, ["E"])["E"]
+    e = calibration.calibrate(_spec(E={"claim": "meanP_E", "solid_fraction": list(values)}), CLAIMS, s, ["E"])["E"]
     assert 0.46 < e["phi"] < 0.47 and e["interval"][1] < 0.48
     (other,) = e["other_intervals"]
     assert other["interval"][0] > 0.49 and other["interval"][1] == 0.51
@@ -119,7 +118,7 @@ def test_a_curve_that_falls_back_reports_its_other_stretch():
 
 def test_a_bracket_wider_than_the_step_is_noted():
     s = [_summary("B", phi, 1, _linear_b(phi, 1)) for phi in (0.35, 0.4)]
-    out = cal.calibrate(_spec(B={"claim": "meanP_B", "solid_fraction": [0.35, 0.4]}), CLAIMS, s, ["B"])
+    out = calibration.calibrate(_spec(B={"claim": "meanP_B", "solid_fraction": [0.35, 0.4]}), CLAIMS, s, ["B"])
     assert any("wider than 0.01" in n for n in out["B"]["notes"])
 
 

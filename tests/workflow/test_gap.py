@@ -11,8 +11,8 @@ import pytest
 
 from conftest import RUNS
 
-import gap_profile  # noqa: E402 (conftest puts workflow/scripts on the path)
-import h5run  # noqa: E402
+from granular_workflow import gap_profile
+from granular_workflow import stage_files
 
 
 def _ok(ci_run):
@@ -50,8 +50,8 @@ def test_lees_edwards_profile_is_flat_and_straight(ci_run):
     points = sorted((ci_run.profile_dir / "fidelity").glob("theory-*/run.h5"))
     assert points
     for path in points:
-        with h5run.open_h5(path) as f:
-            sc = h5run.scene(f)
+        with stage_files.open_h5(path) as f:
+            sc = stage_files.scene(f)
             prof = gap_profile.profile(f)
             phi, lz = sc["grains"]["solid_fraction"], sc["geometry"]["box"][2]
             assert gap_profile.grains_in(prof, sc) == pytest.approx(sc["grains"]["count"], rel=1e-9)
@@ -63,7 +63,7 @@ def test_lees_edwards_profile_is_flat_and_straight(ci_run):
             assert np.max(np.abs(coarse / phi - 1)) < 0.1, (path.parent.name, coarse)
             u, z = prof["u"][0], prof["z"]
             ok = np.isfinite(u)
-            gamma = h5run.shear_rate(sc)
+            gamma = stage_files.shear_rate(sc)
             slope, offset = np.polyfit(z[ok] - lz / 2, u[ok], 1)
             assert slope / gamma == pytest.approx(1, abs=0.05), path.parent.name
             assert abs(offset) < 0.05 * gamma * lz

@@ -1,4 +1,4 @@
-"""Kinetic theory of steady simple shear (workflow/scripts/kinetic_theory.py): limits and identities.
+"""Kinetic theory of steady simple shear (workflow/scripts/granular_workflow/kinetic_theory.py): limits and identities.
 
 Pure numpy, no fixtures: independent of the C++ build and of conftest's ci_run.
 """
@@ -10,9 +10,8 @@ import sys
 import numpy as np
 import pytest
 
+from granular_workflow import kinetic_theory as kt
 SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts")
-sys.path.insert(0, SCRIPTS)
-import kinetic_theory as kt  # noqa: E402
 
 THEORIES = list(kt.THEORIES)
 CONTACT_VALUES = list(kt.CONTACT_VALUES)
@@ -331,7 +330,7 @@ def test_inversion_of_arbitrary_states(seed):
 # --- command line ------------------------------------------------------------------------------
 
 def test_command_line_prints_a_table():
-    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "kinetic_theory.py"),
+    out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "granular_workflow", "kinetic_theory.py"),
                           "--phi", "0.1", "0.3", "0.565", "--e", "0.84", "--theory", "lsjc"],
                          capture_output=True, text=True, check=True).stdout.splitlines()
     assert len(out) == 4

@@ -1,7 +1,7 @@
 """The movie of a run (workflow/scripts/movie.py, rule movie): one frame a distinct snapshot, H.264
 that ffprobe reads back, its poster the first frame, the same bytes twice; a run with fewer than 2
 snapshots or an order.h5 of another run gets one line, exit 2 and no file. The report's movie
-(page.py): embedded while small, linked beside the page when large, the twin's beside it. The ci run
+(pages.py): embedded while small, linked beside the page when large, the twin's beside it. The ci run
 E's movie itself, made by the workflow for the report, and what it costs (printed).
 """
 
@@ -15,10 +15,9 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
+from granular_workflow import pages
 
 SCRIPTS = os.path.join(ROOT, "workflow", "scripts")
-sys.path.insert(0, SCRIPTS)
-import page  # noqa: E402
 
 MOVIE = os.path.join(SCRIPTS, "movie.py")
 FFPROBE = "/usr/bin/ffprobe"
@@ -107,24 +106,24 @@ def _movie(tmp_path, twin=False):
         (d / "movie.mp4").write_bytes(b"\0" * 100)
         (d / "movie-poster.png").write_bytes(b"png")
         files.append((str(d / "movie.mp4"), str(d / "movie-poster.png"), f"../{folder}/E/movie.mp4"))
-    m = page.Movie("E", "caption", *files[0])
+    m = pages.Movie("E", "caption", *files[0])
     if twin:
         m.twin_path, m.twin_poster, m.twin_href = files[1]
     return m
 
 
 def test_the_report_embeds_a_small_movie_and_links_a_large_one(tmp_path, monkeypatch):
-    shown = page.movie_html(_movie(tmp_path))
+    shown = pages.movie_html(_movie(tmp_path))
     assert shown.count("<video") == 1 and 'src="data:video/mp4;base64,' in shown
     assert 'poster="data:image/png;base64,' in shown
-    monkeypatch.setattr(page, "EMBED_VIDEO_BYTES", 99)
-    assert 'src="../ci/E/movie.mp4"' in page.movie_html(_movie(tmp_path / "large"))
+    monkeypatch.setattr(pages, "EMBED_VIDEO_BYTES", 99)
+    assert 'src="../ci/E/movie.mp4"' in pages.movie_html(_movie(tmp_path / "large"))
 
 
 def test_the_twins_movie_stands_beside_it(tmp_path):
-    shown = page.movie_html(_movie(tmp_path, twin=True))
+    shown = pages.movie_html(_movie(tmp_path, twin=True))
     assert shown.count("<video") == 2 and "calibrated" in shown and 'class="pair"' in shown
-    assert page.movie_html(page.Movie("E", "c", str(tmp_path / "none.mp4"), "", "")) == ""
+    assert pages.movie_html(pages.Movie("E", "c", str(tmp_path / "none.mp4"), "", "")) == ""
 
 
 def test_the_ci_movie_of_run_e(ci_run):

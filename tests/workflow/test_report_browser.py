@@ -52,7 +52,7 @@ def test_nothing_scrolls_sideways_at_1280_pixels(shown):
 
 
 def test_sections_in_the_order_the_contents_promise(shown):
-    import fidelity_report
+    from granular_workflow import fidelity_report
 
     assert {"claims", "fidelity"} <= set(shown["contents"]), shown["contents"]
     assert _in_promised_order(shown), (shown["contents"], shown["sections"])

@@ -1,13 +1,10 @@
-"""The report's verdicts (claims.py): one claim's rule (verdict) and the agreement over seeds (across_seeds)."""
+"""The report's verdicts (granular_workflow/claims.py): one claim's rule (verdict) and the agreement over seeds (across_seeds)."""
 
 import math
-import os
-import sys
 
 import pytest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts"))
-import claims  # noqa: E402
+from granular_workflow import claims
 
 NAN = float("nan")
 

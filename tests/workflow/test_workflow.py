@@ -118,13 +118,13 @@ def test_every_figure_draws_on_a_given_axes(ci_run):
     import matplotlib.pyplot as plt
 
     import fidelity_figures
-    import fidelity_report
-    import h5run
-    from figure_list import FIGURES as READS
+    from granular_workflow import fidelity_report
+    from granular_workflow import stage_files
+    from granular_workflow.figure_list import FIGURES as READS
 
     _ok(ci_run.proc)
     for fig in FIGURES:
-        files = [h5run.open_h5(str(ci_run.profile_dir / run / name)) for run, name in READS[fig]]
+        files = [stage_files.open_h5(str(ci_run.profile_dir / run / name)) for run, name in READS[fig]]
         _, ax = plt.subplots()
         note = importlib.import_module(fig).plot(ax, *files)
         assert note is None or isinstance(note, str)

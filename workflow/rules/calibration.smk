@@ -6,7 +6,7 @@
 #   results/<profile>/calibration.json          phi, interval, fitted_to, from, points per run
 #   results/<profile>-calibrated/scenes/<run>.json   the twin's scenes (never committed)
 
-import calibration_points as cpts  # noqa: E402
+from scripts.granular_workflow import calibration as cpts  # noqa: E402
 
 CALIBRATION = {}
 STUDY_NEEDS_ORDER["calibration"] = {}
@@ -36,7 +36,8 @@ rule calibration:
     input:
         summaries=lambda wc: [f"{RES}/{wc.profile}/calibration/{p}/summary.json" for p in CALIBRATION[wc.profile]],
         claims=f"{ROOT}/workflow/claims.yaml",
-        script=f"{SCRIPTS}/calibration.py",
+        script=f"{SCRIPTS}/calibrate.py",
+        code=code("calibrate.py"),
     output:
         f"{RES}/{{profile}}/calibration.json",
     log:
@@ -45,7 +46,7 @@ rule calibration:
         spec=lambda wc: shlex.quote(json.dumps(config["calibration"][wc.profile], sort_keys=True)),
         runs=" ".join(RUNS),
     shell:
-        f"{PY} {SCRIPTS}/calibration.py --profile {{wildcards.profile}} --spec {{params.spec}} "
+        f"{PY} {SCRIPTS}/calibrate.py --profile {{wildcards.profile}} --spec {{params.spec}} "
         "--claims {input.claims} --runs {params.runs} --out {output} {input.summaries} > {log} 2>&1"
 
 

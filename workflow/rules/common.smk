@@ -1,11 +1,12 @@
 # Shared helpers: configuration checks, paths, which run feeds which figure.
 
+import ast
 import json
 import shlex
 
 PY = sys.executable  # the interpreter running snakemake (Debian: /usr/bin/python3)
 SCRIPTS = os.path.join(ROOT, "workflow", "scripts")
-sys.path.insert(0, SCRIPTS)  # the rules import the scripts' modules
+PACKAGE = os.path.join(SCRIPTS, "granular_workflow")  # the rules import it as scripts.granular_workflow
 RES = config["results"].rstrip("/")
 BIN = config["bin"].rstrip("/")
 PROFILES = config["profiles"]
@@ -13,6 +14,41 @@ RUNS = config["runs"]
 PROFILE = config["profile"]
 STAGES = ("gr", "order", "spectra")
 STUDIES = {}  # study -> profile -> point -> scene (study.smk)
+
+
+# A rule's code: every module of the package its script imports, directly or through another
+# module, and the data those modules read. Found from the imports themselves, so a rule's inputs
+# cannot drift from its code: a changed module reruns exactly the jobs whose scripts use it.
+MODULE_DATA = {"claims": [os.path.join(ROOT, "workflow", "claims.yaml")]}
+
+
+def _package_imports(path):
+    """The package's modules a file imports: `from granular_workflow import a, b`,
+    `from granular_workflow.a import x`, and within the package `from . import a`, `from .a import x`."""
+    names = set()
+    for node in ast.walk(ast.parse(open(path).read(), path)):
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        name = node.module or ""
+        if node.level == 1 and name:
+            names.add(name)
+        elif node.level == 1 or name == "granular_workflow":
+            names |= {a.name for a in node.names}
+        elif name.startswith("granular_workflow."):
+            names.add(name.split(".")[1])
+    return {n for n in names if os.path.exists(os.path.join(PACKAGE, f"{n}.py"))}
+
+
+def code(script):
+    """The package modules (and their data) that workflow/scripts/<script> runs."""
+    seen, todo = {"__init__"}, _package_imports(os.path.join(SCRIPTS, script))
+    while todo:
+        m = todo.pop()
+        if m not in seen:
+            seen.add(m)
+            todo |= _package_imports(os.path.join(PACKAGE, f"{m}.py"))
+    data = [d for m in sorted(seen) for d in MODULE_DATA.get(m, [])]
+    return sorted(os.path.join(PACKAGE, f"{m}.py") for m in seen) + data
 
 
 class ConfigError(ValueError):
@@ -69,7 +105,7 @@ def scene_file(profile, run):
 # satisfy config/scene.schema.json: refuse now, with the file and key, rather
 # than after an hour of simulation.
 def _check_scenes(profile):
-    import scene_schema
+    from scripts.granular_workflow import scene_schema
 
     with open(os.path.join(ROOT, "config", "scene.schema.json")) as f:
         schema = json.load(f)
@@ -151,7 +187,7 @@ def has(run, stage):
 
 # Figures: name -> the files it reads (figure_list.py); a figure is built
 # by default only when every run it needs is configured with that measurement.
-from figure_list import FIGURES, GAP_FIGURES  # noqa: E402
+from scripts.granular_workflow.figure_list import FIGURES, GAP_FIGURES  # noqa: E402
 
 
 def _available(run, fname):

@@ -13,6 +13,7 @@ rule export_gsd:
         f"{RES}/{{profile}}/{{run}}/logs/{{stage}}-gsd.log",
     params:
         script=f"{SCRIPTS}/export_gsd.py",
+        code=code("export_gsd.py"),
     shell:
         f"{PY} {{params.script}} {{input}} {{output}} > {{log}} 2>&1"
 
@@ -26,5 +27,6 @@ rule xdmf:
         f"{RES}/{{profile}}/{{run}}/logs/{{stage}}-xdmf.log",
     params:
         script=f"{SCRIPTS}/xdmf.py",
+        code=code("xdmf.py"),
     shell:
         f"{PY} {{params.script}} {{input}} {{output}} > {{log}} 2>&1"

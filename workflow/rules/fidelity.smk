@@ -2,7 +2,7 @@
 # `snakemake --cores 2 fidelity --config profile=paper`.
 #
 # The runs of fidelity.<profile> (config.yaml), for every profile whose scenes
-# are at hand, are derived when the workflow is parsed (fidelity_points.py) and
+# are at hand, are derived when the workflow is parsed (granular_workflow/fidelity.py) and
 # run by study.smk's rules: Lees-Edwards shear against kinetic theory,
 # the paper's collision laws in Lees-Edwards and between walls over a scan of
 # solid fractions, and the paper's runs under the readings of what it left open:
@@ -11,8 +11,7 @@
 #   results/<profile>/fidelity/fidelity.json      every summary, and the theory's values
 #   results/<profile>/figures/fidelity_*.{png,pdf}, results/<profile>/fidelity/fidelity.md
 
-import fidelity_points as fpts  # noqa: E402
-import fidelity_report  # noqa: E402
+from scripts.granular_workflow import fidelity as fpts, fidelity_report  # noqa: E402
 
 FIDELITY = {}
 for _profile, _spec in config.get("fidelity", {}).items():
@@ -46,7 +45,9 @@ rule fidelity:
 
 rule fidelity_collect:
     input:
-        lambda w: [f"{_fdir(w.profile)}/{p}/summary.json" for p in FIDELITY[w.profile]],
+        summaries=lambda w: [f"{_fdir(w.profile)}/{p}/summary.json" for p in FIDELITY[w.profile]],
+        script=f"{SCRIPTS}/fidelity_collect.py",
+        code=code("fidelity_collect.py"),
     output:
         f"{RES}/{{profile}}/fidelity/fidelity.json",
     params:
@@ -55,13 +56,15 @@ rule fidelity_collect:
     log:
         f"{RES}/{{profile}}/logs/fidelity_collect.log",
     shell:
-        f"{PY} {SCRIPTS}/fidelity_collect.py --claims {{params.claims}} --peer {{params.peer}} "
-        "--out {output} {input} > {log} 2>&1"
+        f"{PY} {{input.script}} --claims {{params.claims}} --peer {{params.peer}} "
+        "--out {output} {input.summaries} > {log} 2>&1"
 
 
 rule fidelity_figures:
     input:
-        f"{RES}/{{profile}}/fidelity/fidelity.json",
+        data=f"{RES}/{{profile}}/fidelity/fidelity.json",
+        script=f"{SCRIPTS}/fidelity_figures.py",
+        code=code("fidelity_figures.py"),
     output:
         md=f"{RES}/{{profile}}/fidelity/fidelity.md",
         figs=[f"{RES}/{{profile}}/figures/{n}.{x}" for n in FIDELITY_FIGURES for x in ("png", "pdf")],
@@ -70,5 +73,5 @@ rule fidelity_figures:
     log:
         f"{RES}/{{profile}}/logs/fidelity_figures.log",
     shell:
-        f"MPLBACKEND=Agg {PY} {SCRIPTS}/fidelity_figures.py {{input}} --figures {{params.figdir}} --table {{output.md}} "
+        f"MPLBACKEND=Agg {PY} {{input.script}} {{input.data}} --figures {{params.figdir}} --table {{output.md}} "
         "> {log} 2>&1"

@@ -1,15 +1,12 @@
 # Figures: one script per figure (workflow/scripts/figNN.py), PNG and PDF.
-# Inputs come from FIGURES (figure_list.py), the paper's numbers from claims.yaml; every script is called the same way:
+# Inputs come from FIGURES (figure_list.py), the paper's numbers from claims.yaml (granular_workflow.claims); every script is called the same way:
 #   figNN.py --in FILE... --png OUT.png --pdf OUT.pdf
 
 rule figure:
     input:
         data=_figure_rule_inputs,
         script=f"{SCRIPTS}/{{fig}}.py",
-        style=f"{SCRIPTS}/style.py",
-        reader=f"{SCRIPTS}/h5run.py",
-        paper=f"{SCRIPTS}/paper.py",
-        claims=f"{ROOT}/workflow/claims.yaml",
+        code=lambda wc: code(f"{wc.fig}.py"),
     output:
         png=f"{RES}/{{profile}}/figures/{{fig}}.png",
         pdf=f"{RES}/{{profile}}/figures/{{fig}}.pdf",

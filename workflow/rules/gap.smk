@@ -15,7 +15,7 @@ rule profiles:
     input:
         unpack(_profiles_inputs),
         script=f"{SCRIPTS}/profiles.py",
-        reader=f"{SCRIPTS}/gap_profile.py",
+        code=code("profiles.py"),
     output:
         f"{RES}/{{profile}}/{{run}}/profiles.h5",
     log:
@@ -32,6 +32,7 @@ rule inside_gap:
     input:
         data=lambda wc: [run_path(wc.profile, r, "profiles.h5") for r in RUNS],
         script=f"{SCRIPTS}/inside_gap.py",
+        code=code("inside_gap.py"),
     output:
         png=f"{RES}/{{profile}}/figures/inside_gap.png",
         pdf=f"{RES}/{{profile}}/figures/inside_gap.pdf",
@@ -45,7 +46,7 @@ rule rheology_collect:
     input:
         unpack(_rheology_inputs),
         script=f"{SCRIPTS}/rheology_collect.py",
-        reader=f"{SCRIPTS}/gap_profile.py",
+        code=code("rheology_collect.py"),
     output:
         f"{RES}/{{profile}}/rheology.csv",
     log:
@@ -62,6 +63,7 @@ rule rheology:
     input:
         data=f"{RES}/{{profile}}/rheology.csv",
         script=f"{SCRIPTS}/rheology.py",
+        code=code("rheology.py"),
     output:
         png=f"{RES}/{{profile}}/figures/rheology.png",
         pdf=f"{RES}/{{profile}}/figures/rheology.pdf",

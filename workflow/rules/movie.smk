@@ -9,8 +9,7 @@ rule movie:
         run=f"{RES}/{{profile}}/{{run}}/run.h5",
         order=f"{RES}/{{profile}}/{{run}}/order.h5",
         script=f"{SCRIPTS}/movie.py",
-        style=f"{SCRIPTS}/style.py",
-        reader=f"{SCRIPTS}/h5run.py",
+        code=code("movie.py"),
     output:
         movie=f"{RES}/{{profile}}/{{run}}/movie.mp4",
         poster=f"{RES}/{{profile}}/{{run}}/movie-poster.png",

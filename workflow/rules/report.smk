@@ -1,5 +1,5 @@
 # The report: every figure embedded, run E's movie, the paper's numbers beside ours, run costs, provenance.
-# report.py gathers the data, claims.py judges the claims, page.py renders the page.
+# report.py gathers the data, granular_workflow.claims judges the claims, .pages renders the page.
 
 rule report:
     input:
@@ -9,17 +9,12 @@ rule report:
         benchmarks=lambda wc: benchmark_files(wc.profile),
         scenes=lambda wc: [scene_file(wc.profile, r) for r in RUNS],
         script=f"{SCRIPTS}/report.py",
-        claims_script=f"{SCRIPTS}/claims.py",
-        page=f"{SCRIPTS}/page.py",
-        reader=f"{SCRIPTS}/h5run.py",
+        code=code("report.py"),
         claims=f"{ROOT}/workflow/claims.yaml",
         tradeoff=lambda wc: tradeoff_in_report(wc.profile),
-        tradeoff_script=f"{SCRIPTS}/tradeoff_report.py",
         fidelity=lambda wc: fidelity_targets(wc.profile),
-        fidelity_script=f"{SCRIPTS}/fidelity_report.py",
         twin=lambda wc: twin_inputs(wc.profile),
         movies=lambda wc: report_movies(wc.profile),
-        movie_script=f"{SCRIPTS}/movie.py",
     output:
         html=f"{RES}/{{profile}}/report.html",
         markdown=f"{RES}/{{profile}}/calibrated.md",

@@ -74,10 +74,12 @@ rule study_order:
 
 rule study_summary:
     input:
-        _summary_inputs,
+        data=_summary_inputs,
+        script=f"{SCRIPTS}/study_summary.py",
+        code=code("study_summary.py"),
     output:
         f"{RES}/{{profile}}/{{study}}/{{point}}/summary.json",
     log:
         f"{RES}/{{profile}}/{{study}}/{{point}}/summary.log",
     shell:
-        f"{PY} {SCRIPTS}/fidelity_summary.py {{input}} {{output}} > {{log}} 2>&1"
+        f"{PY} {{input.script}} {{input.data}} {{output}} > {{log}} 2>&1"

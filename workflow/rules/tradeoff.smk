@@ -13,7 +13,7 @@
 # The points are computed when the workflow is parsed (tradeoff_points.py),
 # so a sweep that cannot work stops before any job.
 
-import tradeoff_points as tp  # noqa: E402
+from scripts.granular_workflow import tradeoff as tp  # noqa: E402
 
 TRADEOFF = config.get("tradeoff", {})
 TRADEOFF_RUNS = ("B", "E")
@@ -70,7 +70,8 @@ MAKE_SCENE = f"{PY} {{input.code}} --base {{input.base}} --out {{output.scene}}"
 rule tradeoff_initialise:
     input:
         base=_tradeoff_base_scene,
-        code=f"{SCRIPTS}/tradeoff_points.py",
+        script=f"{SCRIPTS}/tradeoff_points.py",
+        code=code("tradeoff_points.py"),
     output:
         scene=f"{RES}/{{profile}}/tradeoff/{{trun}}/init/{{init_id}}/scene.json",
         init=f"{RES}/{{profile}}/tradeoff/{{trun}}/init/{{init_id}}/init.h5",
@@ -96,7 +97,8 @@ rule tradeoff_initialise:
 rule tradeoff_shear:
     input:
         base=_tradeoff_base_scene,
-        code=f"{SCRIPTS}/tradeoff_points.py",
+        script=f"{SCRIPTS}/tradeoff_points.py",
+        code=code("tradeoff_points.py"),
         init=_init_of,
     output:
         scene=f"{RES}/{{profile}}/tradeoff/{{trun}}/sim/{{sim_id}}/scene.json",
@@ -119,7 +121,8 @@ rule tradeoff_shear:
 rule tradeoff_spectra:
     input:
         base=_tradeoff_base_scene,
-        code=f"{SCRIPTS}/tradeoff_points.py",
+        script=f"{SCRIPTS}/tradeoff_points.py",
+        code=code("tradeoff_points.py"),
         run=f"{RES}/{{profile}}/tradeoff/{{trun}}/sim/{{sim_id}}/run.h5",
     output:
         scene=f"{RES}/{{profile}}/tradeoff/{{trun}}/sim/{{sim_id}}/w{{win}}/scene.json",
@@ -165,7 +168,7 @@ rule tradeoff_collect:
         manifest=f"{RES}/{{profile}}/tradeoff/manifest.json",
         data=lambda wc: tradeoff_inputs(wc.profile),
         script=f"{SCRIPTS}/tradeoff_collect.py",
-        reader=f"{SCRIPTS}/h5run.py",
+        code=code("tradeoff_collect.py"),
     output:
         f"{RES}/{{profile}}/tradeoff.h5",
     log:
@@ -177,8 +180,8 @@ rule tradeoff_collect:
 rule tradeoff_figure:
     input:
         data=f"{RES}/{{profile}}/tradeoff.h5",
-        script=f"{SCRIPTS}/figtradeoff.py",
-        style=f"{SCRIPTS}/style.py",
+        script=f"{SCRIPTS}/tradeoff_figure.py",
+        code=code("tradeoff_figure.py"),
     output:
         png=f"{RES}/{{profile}}/figures/tradeoff_{{trun}}.png",
         pdf=f"{RES}/{{profile}}/figures/tradeoff_{{trun}}.pdf",
@@ -194,6 +197,7 @@ rule tradeoff_page:
         data=f"{RES}/{{profile}}/tradeoff.h5",
         figures=lambda wc: tradeoff_figures(wc.profile),
         script=f"{SCRIPTS}/tradeoff_report.py",
+        code=code("tradeoff_report.py"),
     output:
         f"{RES}/{{profile}}/tradeoff.html",
     log:

@@ -15,35 +15,34 @@ import sys
 import numpy as np
 import gsd.hoomd
 
-sys.path.insert(0, __import__("os").path.dirname(__file__))
-import h5run  # noqa: E402
+from granular_workflow import stage_files
 
 
 def wall_positions(f, sc, t):
-    if h5run.element("position", "walls") not in f:
+    if stage_files.element("position", "walls") not in f:
         return None
-    g = f[h5run.element("position", "walls")]
+    g = f[stage_files.element("position", "walls")]
     w = g["value"][-1].astype(float)
     t_w = float(g["time"][-1])
-    if h5run.is_couette(sc):
+    if stage_files.is_couette(sc):
         Lx, _, Lz = sc["geometry"]["box"]
         U = sc["geometry"]["walls"]["speed"]
         # displacement in length units: U * dt(seconds) = U * dt* Lz / U = dt* Lz
-        shift = (t - t_w) * h5run.seconds_per_time_unit(sc) * U
+        shift = (t - t_w) * stage_files.seconds_per_time_unit(sc) * U
         sign = np.where(w[:, 2] > 0.5 * Lz, 1.0, -1.0)
         w[:, 0] = np.mod(w[:, 0] + sign * shift, Lx)
     return w
 
 
 def export(src, dst):
-    f = h5run.open_h5(src)
-    sc = h5run.scene(f)
-    L = h5run.box(f).astype(float)
-    sigma = h5run.diameter(f)
-    times, pos = h5run.frames(f, "position")
-    vel = f[h5run.element("velocity") + "/value"] if h5run.element("velocity") in f else None
-    img = f[h5run.element("image") + "/value"] if h5run.element("image") in f else None
-    steps = f[h5run.element("position") + "/step"][()]
+    f = stage_files.open_h5(src)
+    sc = stage_files.scene(f)
+    L = stage_files.box(f).astype(float)
+    sigma = stage_files.diameter(f)
+    times, pos = stage_files.frames(f, "position")
+    vel = f[stage_files.element("velocity") + "/value"] if stage_files.element("velocity") in f else None
+    img = f[stage_files.element("image") + "/value"] if stage_files.element("image") in f else None
+    steps = f[stage_files.element("position") + "/step"][()]
     with gsd.hoomd.open(dst, "wb") as traj:
         for i, t in enumerate(times):
             x = pos[i].astype(float)
@@ -63,7 +62,7 @@ def export(src, dst):
             if vel is not None:
                 v = np.zeros((n + nw, 3), np.float32)
                 v[:n] = vel[i]
-                if w is not None and h5run.is_couette(sc):
+                if w is not None and stage_files.is_couette(sc):
                     U = sc["geometry"]["walls"]["speed"]
                     v[n:, 0] = np.where(w[:, 2] > 0.5 * L[2], U, -U)
                 s.particles.velocity = v

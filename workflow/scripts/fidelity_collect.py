@@ -14,7 +14,7 @@ import os
 
 import yaml
 
-import kinetic_theory as kt
+from granular_workflow import kinetic_theory as kt
 
 # The paper's numbers the scan needs, by claim id of claims.yaml.
 PAPER_CLAIMS = {"B": {"P_star": "meanP_B", "mean_free_time": "mft_B"}, "E": {"P_star": "meanP_E"},

@@ -17,10 +17,7 @@ import os
 
 import numpy as np
 
-import fidelity_report
-import h5run
-import kinetic_theory as kt
-import style
+from granular_workflow import fidelity_report, figure_style, kinetic_theory as kt, stage_files
 
 MARK = {"couette": "o", "lees-edwards": "s"}
 
@@ -74,7 +71,7 @@ def plot_scan(axes, data):
     paper = data["paper"]
     ax_p, ax_t, ax_T, ax_c = axes.flat
     for run in ("B", "C", "E"):
-        color = style.COLORS[run]
+        color = figure_style.COLORS[run]
         for kind in ("couette", "lees-edwards"):
             both = sorted((p for p in pts if fidelity_report.run_of(p) == run and p["kind"] == kind),
                           key=lambda p: p["solid_fraction"])
@@ -104,7 +101,7 @@ def plot_scan(axes, data):
     for run, vals in paper.items():
         if run not in ("B", "C", "E"):
             continue
-        color = style.COLORS[run]
+        color = figure_style.COLORS[run]
         if "P_star" in vals:
             ax_p.axhline(vals["P_star"], color=color, ls=":", lw=1.2)
             _paper_label(ax_p, vals["P_star"] * 1.08, f"paper {run}: P* = {vals['P_star']}", color)
@@ -112,8 +109,8 @@ def plot_scan(axes, data):
             g = vals["mean_free_time"] * shear_rate
             ax_t.axhline(g, color=color, ls=":", lw=1.2)
             _paper_label(ax_t, g * 1.08, f"paper {run}: {vals['mean_free_time']:g} s", color)
-    ax_c.axhline(0.0, color=style.COLORS["C"], ls=":", lw=1.2)
-    _paper_label(ax_c, 0.03, "paper C: fluid", style.COLORS["C"])
+    ax_c.axhline(0.0, color=figure_style.COLORS["C"], ls=":", lw=1.2)
+    _paper_label(ax_c, 0.03, "paper C: fluid", figure_style.COLORS["C"])
     ax_p.set_ylabel(r"normal stress $P^* = P_{zz}/\rho_p\sigma^2\gamma^2$")
     ax_t.set_ylabel(r"$\gamma\tau$ (mean free time, every collision)")
     ax_T.set_ylabel(r"$T/(\sigma\gamma)^2$")
@@ -160,7 +157,7 @@ def plot_collisions(axes, data):
         for counts, ls, what in ((free, "-", "every collision"), (free - frep, "--", "without repeats")):
             if counts.sum() <= 0:
                 continue
-            surv = h5run.survival(counts)
+            surv = stage_files.survival(counts)
             t = e * (gamma if gamma else 1.0)
             ok = surv > 0
             ax_f.semilogx(t[ok], surv[ok], ls, color=color,
@@ -196,10 +193,10 @@ def main():
     a = ap.parse_args()
     data = fidelity_report.load(a.data)
     for name, (draw, layout) in FIGURES.items():
-        fig, axes = style.figure(**layout)
+        fig, axes = figure_style.figure(**layout)
         draw(axes, data)
         fig.tight_layout()
-        style.save(fig, [os.path.join(a.figures, f"{name}.{x}") for x in ("png", "pdf")])
+        figure_style.save(fig, [os.path.join(a.figures, f"{name}.{x}") for x in ("png", "pdf")])
     with open(a.table, "w") as f:
         f.write(fidelity_report.markdown(data))
 

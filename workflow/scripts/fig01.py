@@ -3,9 +3,7 @@
 centres projected on the (y, z) plane. Paper (claims.yaml mft_A): barely shearable.
 
 Inputs: A/gr.h5 A/run.h5"""
-import h5run
-import paper
-import style
+from granular_workflow import claims, figure_style, stage_files
 
 
 def plot(ax, gr, run):
@@ -16,14 +14,14 @@ def plot(ax, gr, run):
     ax.set_ylabel("g(r*)")
     ax.set_xlim(0, r[-1])
     ax.set_ylim(0, None)
-    mft = h5run.mean_free_time(run)
-    col = h5run.collisions(run)
-    ax.set_title(style.run_label(run))
-    ax.text(0.30, 0.92, f"mean free time {mft:.2g} s (paper: about {paper.value('mft_A'):.2g} s)\n"
+    mft = stage_files.mean_free_time(run)
+    col = stage_files.collisions(run)
+    ax.set_title(figure_style.run_label(run))
+    ax.text(0.30, 0.92, f"mean free time {mft:.2g} s (paper: about {claims.value('mft_A'):.2g} s)\n"
             f"{int(col['total']):.3g} collisions", transform=ax.transAxes, fontsize=8, va="top")
-    ins = style.inset(ax, [0.55, 0.30, 0.42, 0.42])
+    ins = figure_style.inset(ax, [0.55, 0.30, 0.42, 0.42])
     x = gr["/projection/position"][()]
-    L = h5run.box(run)
+    L = stage_files.box(run)
     ins.scatter(x[:, 1], x[:, 2], s=1.5, c="k", lw=0)
     ins.set_xlim(0, L[1])
     ins.set_ylim(0, L[2])
@@ -36,4 +34,4 @@ def plot(ax, gr, run):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 2)
+    figure_style.main(__doc__, plot, 2)

@@ -5,31 +5,29 @@ histogram of per-particle free times. Paper (claims.yaml mft_B, few_short_B): fe
 Inputs: B/run.h5"""
 import numpy as np
 
-import h5run
-import paper
-import style
+from granular_workflow import claims, figure_style, stage_files
 
 
 def plot(ax, f):
-    edges, counts = h5run.free_times(f)
+    edges, counts = stage_files.free_times(f)
     total = counts.sum()
-    surv = h5run.survival(counts)  # at the bin edges
-    mft = h5run.mean_free_time(f)
+    surv = stage_files.survival(counts)  # at the bin edges
+    mft = stage_files.mean_free_time(f)
     keep = surv > 0
     ax.semilogx(edges[keep], surv[keep], "k-", lw=1.2, label="run B, every collision")
     # Without the repeat collisions (the pair met among a grain's last four collisions: a grain
     # rattling in its cage): a burst of them as one long free time.
-    if h5run.repeat_free_times(f) is not None:
-        others = counts - h5run.repeat_free_times(f)
-        s_others = h5run.survival(others)
+    if stage_files.repeat_free_times(f) is not None:
+        others = counts - stage_files.repeat_free_times(f)
+        s_others = stage_files.survival(others)
         k2 = s_others > 0
         ax.semilogx(edges[k2], s_others[k2], "-", color="tab:green", lw=1.0,
                     label=f"without repeats (they are {100 * (1 - others.sum() / total):.0f} % of free times)")
         mft_bursts = mft * total / others.sum()
         ax.axvline(mft_bursts, color="tab:green", ls="--", lw=0.8, label=f"a burst as one: {mft_bursts:.3g} s")
     ax.axvline(mft, color="tab:blue", ls="--", lw=0.8, label=f"mean free time {mft:.3g} s")
-    ax.axvline(paper.value("mft_B"), color="tab:orange", ls=":", lw=0.8,
-               label=f"paper mean free time {paper.value('mft_B'):g} s")
+    ax.axvline(claims.value("mft_B"), color="tab:orange", ls=":", lw=0.8,
+               label=f"paper mean free time {claims.value('mft_B'):g} s")
     ax.axvline(1e-3, color="0.5", ls="-.", lw=0.7)
     below = float(np.interp(np.log10(1e-3), np.log10(edges), 1 - surv))
     ax.text(1.1e-3, 0.05, f"{100 * below:.1f} % of free times < 1e-3 s", fontsize=8, color="0.3")
@@ -39,9 +37,9 @@ def plot(ax, f):
     # from where the first 0.1 % of free times have gone to where the last survive
     lo = edges[np.argmax(surv < 0.999)]
     ax.set_xlim(max(lo / 10, edges[0]), edges[keep][-1] * 2)
-    ax.set_title(style.run_label(f))
+    ax.set_title(figure_style.run_label(f))
     ax.legend(loc="upper right", framealpha=0.9)
-    since = h5run.scene(f)["run"].get("free_times", True)  # true, or an interval: {"t_star": 50}, {"time": 2}
+    since = stage_files.scene(f)["run"].get("free_times", True)  # true, or an interval: {"t_star": 50}, {"time": 2}
     if since is True:
         start = "the start"
     elif "t_star" in since:
@@ -52,4 +50,4 @@ def plot(ax, f):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 1)
+    figure_style.main(__doc__, plot, 1)

@@ -2,13 +2,12 @@
 """Fig 3: P* against t* of run B, inset the PDF for t* > 200 (the paper's mean: claims.yaml meanP_B).
 
 Inputs: B/run.h5 B/spectra.h5"""
-import paper
-import style
+from granular_workflow import claims, figure_style
 
 
 def plot(ax, run, spectra):
-    return style.pstar_plot(ax, run, spectra, paper_window=(200, 250), paper_mean=paper.value("meanP_B"))
+    return figure_style.pstar_plot(ax, run, spectra, paper_window=(200, 250), paper_mean=claims.value("meanP_B"))
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 2)
+    figure_style.main(__doc__, plot, 2)

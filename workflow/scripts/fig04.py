@@ -5,18 +5,18 @@ plot; inset run D over 150 <= t* <= 165: sudden drops of P* for rough particles.
 Inputs: C/run.h5 D/run.h5 B/run.h5"""
 import numpy as np
 
-import h5run
-import style
+from granular_workflow import figure_style, stage_files
 
 
 def plot(ax, *runs):
     series = []
     for f in runs:
-        sc = h5run.scene(f)
-        t, p = h5run.stress(f, "top")
+        sc = stage_files.scene(f)
+        t, p = stage_files.stress(f, "top")
         series.append((sc["name"], t, p))
         every = max(1, len(t) // 5000)
-        ax.plot(t[::every], p[::every], color=style.COLORS.get(sc["name"], "k"), lw=0.5, label=style.short_label(f))
+        ax.plot(t[::every], p[::every], color=figure_style.COLORS.get(sc["name"], "k"), lw=0.5,
+                label=figure_style.short_label(f))
     ax.set_yscale("log")
     ax.set_xlabel("t*")
     ax.set_ylabel("P* (top wall)")
@@ -25,10 +25,10 @@ def plot(ax, *runs):
     ax.set_xlim(min(t[0] for _, t, _ in series), max(t[-1] for _, t, _ in series))
     ax.legend(loc="upper left", frameon=False, fontsize=8)
     name, t, p = series[1]
-    lo, hi, clipped = h5run.clip_window((150, 165), t[0], t[-1])
-    ins = style.inset(ax, [0.50, 0.56, 0.47, 0.34])
+    lo, hi, clipped = stage_files.clip_window((150, 165), t[0], t[-1])
+    ins = figure_style.inset(ax, [0.50, 0.56, 0.47, 0.34])
     m = (t >= lo) & (t <= hi)
-    ins.plot(t[m], p[m], color=style.COLORS.get(name, "k"), lw=0.7)
+    ins.plot(t[m], p[m], color=figure_style.COLORS.get(name, "k"), lw=0.7)
     ins.text(0.02, 0.97, f"run {name}, {lo:.3g} <= t* <= {hi:.3g}", fontsize=7, transform=ins.transAxes, va="top")
     ins.tick_params(labelsize=7)
     note = None
@@ -38,4 +38,4 @@ def plot(ax, *runs):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 3)
+    figure_style.main(__doc__, plot, 3)

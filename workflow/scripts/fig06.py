@@ -3,14 +3,13 @@
 for 50 < t* < 220: marked asymmetry; the paper's mean: claims.yaml meanP_E.
 
 Inputs: E/run.h5 E/spectra.h5"""
-import paper
-import style
+from granular_workflow import claims, figure_style
 
 
 def plot(ax, run, spectra):
-    return style.pstar_plot(ax, run, spectra, paper_window=(50, 220), every=20,
-                            paper_mean=paper.value("meanP_E"))
+    return figure_style.pstar_plot(ax, run, spectra, paper_window=(50, 220), every=20,
+                                   paper_mean=claims.value("meanP_E"))
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 2)
+    figure_style.main(__doc__, plot, 2)

@@ -5,14 +5,15 @@ peaks, fewer pairs at r* = 2.8 and more at 3.5: partial crystallisation) and run
 Inputs: E/gr.h5 C/gr.h5"""
 import numpy as np
 
-import style
+from granular_workflow import figure_style
 
 
 def plot(ax, e_gr, c_gr):
     times = []
     for f, ls, name in ((e_gr, "--", "E"), (c_gr, "-", "C")):
         r, g = f["/rdf/r_star"][()], f["/rdf/g"][()]
-        ax.plot(r, g, ls, color="k" if name == "C" else style.COLORS["E"], lw=1.1, label=style.run_label(f))
+        ax.plot(r, g, ls, color="k" if name == "C" else figure_style.COLORS["E"], lw=1.1,
+                label=figure_style.run_label(f))
         ft = f["/rdf/frame_time"][()] if "/rdf/frame_time" in f else []
         times.append(f"{name}: t* {', '.join(f'{v:g}' for v in np.unique(ft))}")
     for x in (2.8, 3.5):
@@ -28,4 +29,4 @@ def plot(ax, e_gr, c_gr):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 2)
+    figure_style.main(__doc__, plot, 2)

@@ -5,15 +5,13 @@ with reference lines f^-0.6 (low f) and f^-2 (high f, f > 30 Hz).
 Inputs: E/spectra.h5"""
 import numpy as np
 
-import h5run
-import paper
-import style
+from granular_workflow import claims, figure_style, stage_files
 
 
 def plot(ax, f):
     fr, P = f["/psd/frequency_hz"][()], f["/psd/power"][()]
-    fit = h5run.attrs(f["/fit"])
-    pdf = h5run.attrs(f["/pdf"])
+    fit = stage_files.attrs(f["/fit"])
+    pdf = stage_files.attrs(f["/pdf"])
     m = fr > 0
     ax.loglog(fr[m], P[m], color="0.55", lw=0.5, label="periodogram (Hamming)")
     if "/psd/welch/frequency_hz" in f:
@@ -30,11 +28,11 @@ def plot(ax, f):
         x = np.array([lo, hi])
         ax.loglog(x, p0 * (x / f0) ** slope, color=color, lw=1.6, label=label)
 
-    ref(fit["low_band_hz"], paper.value("slope_low_E"), "tab:blue",
-        f"f^{paper.value('slope_low_E'):g} (ours {fit['low_slope']:.2f} +- {fit['low_slope_error']:.2f})")
-    ref(fit["high_band_hz"], paper.value("slope_high_E"), "tab:red",
-        f"f^{paper.value('slope_high_E'):g} (ours {fit['high_slope']:.2f} +- {fit['high_slope_error']:.2f})")
-    band = paper.claim("peaks_E")["band"]
+    ref(fit["low_band_hz"], claims.value("slope_low_E"), "tab:blue",
+        f"f^{claims.value('slope_low_E'):g} (ours {fit['low_slope']:.2f} +- {fit['low_slope_error']:.2f})")
+    ref(fit["high_band_hz"], claims.value("slope_high_E"), "tab:red",
+        f"f^{claims.value('slope_high_E'):g} (ours {fit['high_slope']:.2f} +- {fit['high_slope_error']:.2f})")
+    band = claims.claim("peaks_E")["band"]
     for x in band:
         ax.axvline(x, color="0.8", ls=":", lw=0.7)
     ax.set_xlabel("f (Hz)")
@@ -47,4 +45,4 @@ def plot(ax, f):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 1)
+    figure_style.main(__doc__, plot, 1)

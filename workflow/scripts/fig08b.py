@@ -5,8 +5,7 @@ long-lived frequencies.
 Inputs: E/spectra.h5"""
 import numpy as np
 
-import h5run
-import style
+from granular_workflow import figure_style, stage_files
 
 
 def plot(ax, f):
@@ -14,7 +13,7 @@ def plot(ax, f):
     t, fr, M = g["time_star"][()], g["frequency_hz"][()], g["magnitude"][()]
     if M.shape != (len(t), len(fr)):
         M = M.T
-    at = h5run.attrs(g)
+    at = stage_files.attrs(g)
     ax.set_xlabel("t* (segment centre)")
     ax.set_ylabel("f (Hz)")
     ax.set_title("run E: short-time Fourier transform of P*")
@@ -37,4 +36,4 @@ def plot(ax, f):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 1)
+    figure_style.main(__doc__, plot, 1)

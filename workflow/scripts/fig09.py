@@ -6,16 +6,14 @@ left edge the extent in z of the paper's crystal (black) and of our largest one 
 Inputs: E/order.h5"""
 import numpy as np
 
-import h5run
-import paper
-import style
+from granular_workflow import claims, figure_style, stage_files
 
 
 def plot(ax, f):
     x = f["/projection/position"][()]
     cr = f["/projection/crystalline"][()].astype(bool)
-    pa = h5run.attrs(f["/projection"])
-    sc = h5run.scene(f)
+    pa = stage_files.attrs(f["/projection"])
+    sc = stage_files.scene(f)
     Ly, Lz = sc["geometry"]["box"][1], sc["geometry"]["box"][2]
     ax.scatter(x[~cr, 1], x[~cr, 2], s=4, c="0.6", lw=0, label=f"non-crystalline ({(~cr).sum()})")
     ax.scatter(x[cr, 1], x[cr, 2], s=6, c="tab:red", lw=0, label=f"crystalline ({cr.sum()})")
@@ -24,9 +22,9 @@ def plot(ax, f):
     if len(zmax) and np.isfinite(zmax[-1]):
         ours = (zmin[-1], zmax[-1])
         ax.axhspan(*ours, color="tab:red", alpha=0.08, lw=0, label="largest crystal's z range")
-    top = paper.value("crystal_top_E")
-    bottom = paper.value("crystal_bottom_E")
-    layer = paper.claim("crystal_top_E")["layer"]  # drawn, not measured
+    top = claims.value("crystal_top_E")
+    bottom = claims.value("crystal_bottom_E")
+    layer = claims.claim("crystal_top_E")["layer"]  # drawn, not measured
     for z in (top, *layer):
         ax.axhline(z, color="k", ls=":", lw=0.6)
     # The crystal's extent in z, ours beside the paper's: two bars at the left edge.
@@ -51,4 +49,4 @@ def plot(ax, f):
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 1, figsize=(6.4, 4.4))
+    figure_style.main(__doc__, plot, 1, figsize=(6.4, 4.4))

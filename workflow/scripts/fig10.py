@@ -5,8 +5,7 @@ the crystal does not diffuse. Inset: a streamline (one grain's path) in the non-
 Inputs: E/order.h5"""
 import numpy as np
 
-import h5run
-import style
+from granular_workflow import figure_style, stage_files
 
 
 def plot(ax, f):
@@ -31,18 +30,18 @@ def plot(ax, f):
     ax.set_title("run E: mean square displacement along z")
     p = f["/path/position"][()] if "/path/position" in f else np.empty((0, 3))
     if len(p):  # no path when no grain is ever fluid
-        sc = h5run.scene(f)
-        ins = style.inset(ax, [0.60, 0.06, 0.37, 0.30])
+        sc = stage_files.scene(f)
+        ins = figure_style.inset(ax, [0.60, 0.06, 0.37, 0.30])
         ins.plot(p[:, 0], p[:, 2], "k-", lw=0.7)
         ins.plot(p[0, 0], p[0, 2], "go", ms=3)
         ins.set_xlabel("x (unwrapped)", fontsize=7, labelpad=1)
         ins.set_ylabel("z", fontsize=7, labelpad=1)
         ins.set_ylim(0, sc["geometry"]["box"][2])
         ins.tick_params(labelsize=6)
-        ins.set_title(f"grain {h5run.attrs(f['/path']).get('grain')}", fontsize=7, pad=2)
-    at = h5run.attrs(g)
+        ins.set_title(f"grain {stage_files.attrs(f['/path']).get('grain')}", fontsize=7, pad=2)
+    at = stage_files.attrs(g)
     return f"{at.get('frames')} trajectory frames; class of each grain taken at the time origin"
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 1)
+    figure_style.main(__doc__, plot, 1)

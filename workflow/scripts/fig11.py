@@ -3,13 +3,12 @@
 the paper's mean: claims.yaml meanP_F.
 
 Inputs: F/run.h5 F/spectra.h5"""
-import paper
-import style
+from granular_workflow import claims, figure_style
 
 
 def plot(ax, run, spectra):
-    return style.pstar_plot(ax, run, spectra, paper_window=(20, 200), paper_mean=paper.value("meanP_F"))
+    return figure_style.pstar_plot(ax, run, spectra, paper_window=(20, 200), paper_mean=claims.value("meanP_F"))
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 2)
+    figure_style.main(__doc__, plot, 2)

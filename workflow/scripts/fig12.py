@@ -3,12 +3,12 @@
 70 < t* < 240: large fluctuations, closer to experiment.
 
 Inputs: G/run.h5 G/spectra.h5"""
-import style
+from granular_workflow import figure_style
 
 
 def plot(ax, run, spectra):
-    return style.pstar_plot(ax, run, spectra, paper_window=(70, 240))
+    return figure_style.pstar_plot(ax, run, spectra, paper_window=(70, 240))
 
 
 if __name__ == "__main__":
-    style.main(__doc__, plot, 2)
+    figure_style.main(__doc__, plot, 2)

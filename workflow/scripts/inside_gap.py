@@ -9,7 +9,7 @@ Inputs: <run>/profiles.h5 of every run (inside_gap.py --in PROFILES.h5 ... --png
 import h5py
 import numpy as np
 
-import style
+from granular_workflow import figure_style
 
 PANELS = (("u_x", "u_x / U"), ("phi", "solid fraction"), ("T", "T / (sigma gamma)^2"), ("c", "crystalline fraction"))
 
@@ -23,7 +23,7 @@ def plot(axes, *files):
         run = str(a["run"])
         lz, sigma = float(a["Lz"]), float(a["sigma"])
         z = f["z"][()]
-        color = style.COLORS.get(run, "k")
+        color = figure_style.COLORS.get(run, "k")
         for ax, (q, _) in zip(axes, PANELS):
             if f"mean/{q}" not in f:
                 continue
@@ -50,11 +50,11 @@ def plot(axes, *files):
 
 
 def main(argv=None):
-    a = style.args(__doc__, None, argv)
-    fig, axes = style.figure(ncols=4, sharey=True, figsize=(11, 4.2))
+    a = figure_style.args(__doc__, None, argv)
+    fig, axes = figure_style.figure(ncols=4, sharey=True, figsize=(11, 4.2))
     note = plot(axes, *[h5py.File(p, "r") for p in a.inputs])
     fig.subplots_adjust(wspace=0.08)
-    style.save(fig, (a.png, a.pdf), note)
+    figure_style.save(fig, (a.png, a.pdf), note)
 
 
 if __name__ == "__main__":

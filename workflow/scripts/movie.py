@@ -20,9 +20,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import h5run  # noqa: E402
-import style  # noqa: E402,F401  (the figures' look, matplotlib on Agg)
+# figure_style: the figures' look, matplotlib on Agg
+from granular_workflow import figure_style, stage_files  # noqa: F401
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.animation import FFMpegWriter  # noqa: E402
 
@@ -46,16 +45,16 @@ def frames_per_second(snapshots):
 def snapshots(run):
     """(t*, position dataset, velocity dataset, frame indices): one index a distinct time (shear writes
     the final state as a last snapshot even when run.snapshots ends at the same time)."""
-    t, position = h5run.frames(run, "position")
-    _, velocity = h5run.frames(run, "velocity")
+    t, position = stage_files.frames(run, "position")
+    _, velocity = stage_files.frames(run, "velocity")
     _, first = np.unique(t, return_index=True)
     return t, position, velocity, np.sort(first)
 
 
 def classification(order, grains):
     """{t*: crystalline (bool per grain)} of every snapshot measure-order analysed."""
-    t = h5run.need(order, "/order/time")[()]
-    crystalline = h5run.need(order, "/order/crystalline")
+    t = stage_files.need(order, "/order/time")[()]
+    crystalline = stage_files.need(order, "/order/crystalline")
     if crystalline.shape[1:] != (grains,):
         raise Refusal(f"{order.filename}: /order/crystalline: {crystalline.shape[1]} grains; expected {grains}, "
                       "those of the run (an order.h5 of another run)")
@@ -77,8 +76,8 @@ class Movie:
     def __init__(self, scene, diameter):
         self.name = scene["name"]
         _, self.Ly, self.Lz = scene["geometry"]["box"]
-        self.U = scene["geometry"]["walls"]["speed"] if h5run.is_couette(scene) else None
-        self.seconds_per_t = h5run.seconds_per_time_unit(scene)
+        self.U = scene["geometry"]["walls"]["speed"] if stage_files.is_couette(scene) else None
+        self.seconds_per_t = stage_files.seconds_per_time_unit(scene)
         # Even pixel counts, as yuv420p needs.
         height = 2 * round((BELOW + ABOVE + PANEL * self.Lz / self.Ly) * DPI / 2) / DPI
         self.fig, (self.left, self.right) = plt.subplots(1, 2, figsize=(WIDTH, height), dpi=DPI)
@@ -126,14 +125,14 @@ class Movie:
 
 
 def make(run_path, order_path, out, poster):
-    run, order = h5run.open_h5(run_path), h5run.open_h5(order_path)
+    run, order = stage_files.open_h5(run_path), stage_files.open_h5(order_path)
     t, position, velocity, kept = snapshots(run)
     if len(kept) < 2:
         raise Refusal(f"{run_path}: /particles/grains/position: {len(kept)} snapshot(s); expected at least 2 "
                       "for a movie (more times in the scene's run.snapshots)")
     grains = position.shape[1]
     classes = classification(order, grains)
-    movie = Movie(h5run.scene(run), h5run.diameter(run))
+    movie = Movie(stage_files.scene(run), stage_files.diameter(run))
     pid = os.getpid()
     tmp_out, tmp_poster = f"{out}.tmp-{pid}.mp4", f"{poster}.tmp-{pid}.png"
     try:

@@ -20,19 +20,18 @@ import warnings
 import h5py
 import numpy as np
 
-import gap_profile
-import h5run
+from granular_workflow import gap_profile, stage_files
 
 QUANTITIES = ("u_x", "phi", "T", "shear_rate", "c")
 
 
 def one_seed(run_path, order_path):
-    with h5run.open_h5(run_path) as f:
-        sc = h5run.scene(f)
+    with stage_files.open_h5(run_path) as f:
+        sc = stage_files.scene(f)
         prof = gap_profile.profile(f)
-        sigma = h5run.diameter(f)
+        sigma = stage_files.diameter(f)
         U = sc["geometry"]["walls"]["speed"]
-        gamma = h5run.shear_rate(sc)
+        gamma = stage_files.shear_rate(sc)
         values = {
             "u_x": prof["u"][0] / U,
             "phi": prof["phi"],
@@ -40,7 +39,7 @@ def one_seed(run_path, order_path):
             "shear_rate": gap_profile.shear_rate(prof, sc),
         }
         if order_path:
-            with h5run.open_h5(order_path) as o:
+            with stage_files.open_h5(order_path) as o:
                 c = gap_profile.crystal(f, o, prof["edges"], prof["window"][0])
             values["c"] = c if c is not None else np.full(len(prof["z"]), np.nan)
         rate, phi_bulk = gap_profile.bulk(prof, sc)

@@ -5,7 +5,7 @@ the cost of each run (benchmark files), the scene parameters and the provenance 
 
     report.py --profile ci --root results/ci --runs A B C D E F G --claims workflow/claims.yaml --out report.html
 
-This file gathers the data; claims.py measures and judges, page.py renders.
+This file gathers the data; granular_workflow's claims measures and judges, its pages renders.
 """
 
 import argparse
@@ -20,14 +20,8 @@ import sys
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(__file__))
-import calibration  # noqa: E402
-import claims as cl  # noqa: E402
-import fidelity_report  # noqa: E402
-import h5run  # noqa: E402
-import page  # noqa: E402
-from figure_list import FIGURES, GAP_FIGURES  # noqa: E402
-import tradeoff_report  # noqa: E402
+from granular_workflow import calibration, claims as cl, fidelity_report, pages, stage_files, tradeoff
+from granular_workflow.figure_list import FIGURES, GAP_FIGURES
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 NAN = float("nan")
@@ -47,8 +41,8 @@ def paper_figures(root, twin=None):
     """Every figure, the gap's after the paper's they follow (GAP_FIGURES); with a twin, each beside
     the twin's (its path in Figure.twin_path) where GAP_FIGURES does not say otherwise."""
     def one(fig, paired=True):
-        return page.Figure(fig, caption(fig), os.path.join(root, "figures", f"{fig}.png"),
-                           os.path.join(twin, "figures", f"{fig}.png") if twin and paired else None)
+        return pages.Figure(fig, caption(fig), os.path.join(root, "figures", f"{fig}.png"),
+                            os.path.join(twin, "figures", f"{fig}.png") if twin and paired else None)
 
     out = []
     for fig in FIGURES:
@@ -64,7 +58,7 @@ def movie(run, root, twin, page_dir):
         return path, os.path.join(folder, run, "movie-poster.png"), os.path.relpath(path, page_dir)
 
     doc = ast.get_docstring(ast.parse(open(os.path.join(HERE, "movie.py")).read()))
-    m = page.Movie(run, doc.split("\n\n")[0], *files(root))
+    m = pages.Movie(run, doc.split("\n\n")[0], *files(root))
     if twin and os.path.exists(files(twin)[0]):
         m.twin_path, m.twin_poster, m.twin_href = files(twin)
     return m
@@ -82,7 +76,7 @@ def calibrated(a, claims):
         return None
     with open(a.calibration) as f:
         cal = json.load(f)
-    return page.Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
+    return pages.Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
 
 
 def wl_rows(root):
@@ -109,18 +103,18 @@ def costs(d, runs, label=""):
             if b is None:
                 continue
             cpu = float(b.get("cpu_time", "nan") or "nan")
-            c = page.Cost(run + label, stage, float(b.get("s", "nan")), cpu,
-                          float(b.get("max_rss", "nan") or "nan"))
+            c = pages.Cost(run + label, stage, float(b.get("s", "nan")), cpu,
+                           float(b.get("max_rss", "nan") or "nan"))
             if stage == "shear" and d.get(run, "run") is not None:
-                c.collisions = int(h5run.collisions(d.get(run, "run"))["total"])
-                cs = float(h5run.parameters(d.get(run, "run")).get("cpu_seconds", cpu))
+                c.collisions = int(stage_files.collisions(d.get(run, "run"))["total"])
+                cs = float(stage_files.parameters(d.get(run, "run")).get("cpu_seconds", cpu))
                 c.rate = c.collisions / cs if cs > 0 else NAN
             out.append(c)
     return out
 
 
 def scenes(d, runs, label=""):
-    return [(run + label, h5run.scene(d.get(run, "run"))) for run in runs if d.get(run, "run") is not None]
+    return [(run + label, stage_files.scene(d.get(run, "run"))) for run in runs if d.get(run, "run") is not None]
 
 
 def sha256(p):
@@ -136,22 +130,22 @@ def provenance(d, runs, scene_dir):
     for run in runs:
         sp = os.path.join(scene_dir, f"{run}.json") if scene_dir else None
         if sp and os.path.exists(sp):
-            out.append(page.Provenance(sp, "scene", sha256=sha256(sp)))
+            out.append(pages.Provenance(sp, "scene", sha256=sha256(sp)))
         for stage in ("init", "run", "gr", "order", "spectra"):
             p = d.path(run, stage)
             if not os.path.exists(p):
                 continue
-            pa = h5run.parameters(d.get(run, stage))
-            out.append(page.Provenance(os.path.relpath(p, os.path.dirname(d.root)), str(pa.get("stage")),
-                                       str(pa.get("version")), str(pa.get("input_sha256", "")), sha256(p)))
+            pa = stage_files.parameters(d.get(run, stage))
+            out.append(pages.Provenance(os.path.relpath(p, os.path.dirname(d.root)), str(pa.get("stage")),
+                                        str(pa.get("version")), str(pa.get("input_sha256", "")), sha256(p)))
     return out
 
 
 def fidelity(folder, figdir):
     data = fidelity_report.load(os.path.join(folder, "fidelity.json"))
-    figs = [page.Figure(name, text, os.path.join(figdir, f"{name}.png"))
+    figs = [pages.Figure(name, text, os.path.join(figdir, f"{name}.png"))
             for name, text in fidelity_report.CAPTIONS.items()]
-    return page.Fidelity(fidelity_report.sentences(data), figs, fidelity_report.tables(data))
+    return pages.Fidelity(fidelity_report.sentences(data), figs, fidelity_report.tables(data))
 
 
 def main():
@@ -183,14 +177,14 @@ def main():
     rows = claim_rows(a.root, claims, a.seeds)
     figdir = os.path.join(a.root, "figures")
     fid = fidelity(a.fidelity, figdir) if a.fidelity else None
-    head = page.Head(a.profile, datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
-                     platform.node(), a.runs, a.description, fid.sentences if fid else None)
+    head = pages.Head(a.profile, datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+                      platform.node(), a.runs, a.description, fid.sentences if fid else None)
     twin = cl.Data(a.twin) if a.twin else None
     cal = calibrated(a, claims)
-    html = page.render(page.Page(
+    html = pages.render(pages.Page(
         head, rows, fid, wl_rows(a.root), paper_figures(a.root, a.twin),
         costs(d, a.runs) + (costs(twin, a.runs, " calibrated") if twin else []),
-        tradeoff_report.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
+        tradeoff.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
         scenes(d, a.runs) + (scenes(twin, a.runs, " calibrated") if twin else []),
         provenance(d, a.runs, a.scenes) + (provenance(twin, a.runs, None) if twin else []),
         cal, wl_rows(a.twin) if twin else None,
@@ -199,9 +193,9 @@ def main():
         f.write(html)
     if a.markdown:
         with open(a.markdown, "w") as f:
-            f.write(page.calibrated_markdown(a.profile, rows, cal) if cal else
+            f.write(pages.calibrated_markdown(a.profile, rows, cal) if cal else
                     f"The {a.profile} profile has no calibrated twin.\n")
-    print(f"report: {len(rows)} claims ({page.counts(rows)}) -> {a.out}", file=sys.stderr)
+    print(f"report: {len(rows)} claims ({pages.counts(rows)}) -> {a.out}", file=sys.stderr)
 
 
 if __name__ == "__main__":

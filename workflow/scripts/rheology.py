@@ -11,8 +11,7 @@ import math
 
 import numpy as np
 
-import rheology_collect
-import style
+from granular_workflow import figure_style, rheology_table
 
 # Jop, Forterre & Pouliquen, Nature 441, 727 (2006): mu(I) = mu_s + (mu_2 - mu_s) / (I_0 / I + 1).
 JOP = {"mu_s": math.tan(math.radians(20.9)), "mu_2": math.tan(math.radians(32.76)), "I_0": 0.279}
@@ -85,10 +84,10 @@ def plot(axes, rows):
 
 
 def main(argv=None):
-    a = style.args(__doc__, 1, argv)
-    fig, axes = style.figure(ncols=2, figsize=(11, 4.4))
-    note = plot(axes, rheology_collect.read(a.inputs[0]))
-    style.save(fig, (a.png, a.pdf), note)
+    a = figure_style.args(__doc__, 1, argv)
+    fig, axes = figure_style.figure(ncols=2, figsize=(11, 4.4))
+    note = plot(axes, rheology_table.read(a.inputs[0]))
+    figure_style.save(fig, (a.png, a.pdf), note)
 
 
 if __name__ == "__main__":

@@ -28,8 +28,7 @@ import h5py
 import numpy as np
 from scipy import stats
 
-sys.path.insert(0, os.path.dirname(__file__))
-import h5run  # noqa: E402
+from granular_workflow import stage_files
 
 NAN = float("nan")
 
@@ -63,19 +62,19 @@ def stage_cpu(path):
 
 def one_seed(files):
     """Everything one seed of a point measures."""
-    with h5run.open_h5(files["run"]) as run, h5run.open_h5(files["spectra"]) as sp:
-        pdf = h5run.attrs(sp["/pdf"])
-        t, p = h5run.stress(run, pdf.get("wall", "top"))
+    with stage_files.open_h5(files["run"]) as run, stage_files.open_h5(files["spectra"]) as sp:
+        pdf = stage_files.attrs(sp["/pdf"])
+        t, p = stage_files.stress(run, pdf.get("wall", "top"))
         lo, hi = pdf["window_t_star"]
         x = p[(t >= lo) & (t <= hi)]
-        fit = h5run.attrs(sp["/fit"])
-        col = h5run.collisions(run)
-        mft = h5run.mean_free_time(run)
-        cpu_loop = float(h5run.parameters(run).get("cpu_seconds", NAN))
-        grains = int(h5run.scene(run)["grains"]["count"])
+        fit = stage_files.attrs(sp["/fit"])
+        col = stage_files.collisions(run)
+        mft = stage_files.mean_free_time(run)
+        cpu_loop = float(stage_files.parameters(run).get("cpu_seconds", NAN))
+        grains = int(stage_files.scene(run)["grains"]["count"])
     crystal = NAN
     if "order" in files:
-        with h5run.open_h5(files["order"]) as o:
+        with stage_files.open_h5(files["order"]) as o:
             c = o["/order/frames/crystalline_fraction"][()]
             c = c[np.isfinite(c)]
             crystal = float(c.mean()) if len(c) else NAN
@@ -92,8 +91,8 @@ def one_seed(files):
         "samples": x,
         "mean_P": float(x.mean()),
         "std_P": float(x.std()),
-        "block_se": h5run.block_error(x),
-        "skewness": h5run.skewness(x),
+        "block_se": stage_files.block_error(x),
+        "skewness": stage_files.skewness(x),
         "slope_low": float(fit.get("low_slope", NAN)),
         "slope_high": float(fit.get("high_slope", NAN)),
         "mft": mft,

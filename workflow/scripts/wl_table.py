@@ -9,11 +9,9 @@ import os
 
 import numpy as np
 
-import h5run
-import paper
-import style
+from granular_workflow import claims, figure_style, stage_files
 
-PAPER = {l: paper.value(f"W{l}_E") for l in (4, 6, 8, 10)}
+PAPER = {l: claims.value(f"W{l}_E") for l in (4, 6, 8, 10)}
 # Ideal 12-neighbour shells (docs/REFERENCES.md, "12-neighbour shells"; all four recomputed with sympy 3j).
 FCC = {4: -0.159317, 6: -0.013161, 8: 0.058455, 10: -0.090130}
 HCP = {4: 0.134097, 6: -0.012442, 8: 0.051259, 10: -0.079851}
@@ -49,17 +47,17 @@ def plot(ax, f):
     t = ax.table(cellText=cells, colLabels=["l", "run E crystal (ours)", "paper", "fcc", "hcp"],
                  loc="center", cellLoc="center")
     t.scale(1, 1.5)
-    bonds = h5run.attrs(f["/order"]).get("bonds")
+    bonds = stage_files.attrs(f["/order"]).get("bonds")
     ax.set_title(f"W_l-hat of the crystal region of run E ({bonds} bonds)")
     return "error: standard error over analysed frames; fcc/hcp: ideal 12-neighbour shells"
 
 
 def main(argv=None):
-    a = style.args(__doc__, 1, argv)
-    f = h5run.open_h5(a.inputs[0])
+    a = figure_style.args(__doc__, 1, argv)
+    f = stage_files.open_h5(a.inputs[0])
     write_csv(os.path.splitext(a.png)[0] + ".csv", rows(f))
-    fig, ax = style.figure(figsize=(6.4, 2.2))
-    style.save(fig, (a.png, a.pdf), plot(ax, f))
+    fig, ax = figure_style.figure(figsize=(6.4, 2.2))
+    figure_style.save(fig, (a.png, a.pdf), plot(ax, f))
 
 
 if __name__ == "__main__":

@@ -23,8 +23,7 @@ import os
 import sys
 from xml.sax.saxutils import quoteattr
 
-sys.path.insert(0, os.path.dirname(__file__))
-import h5run  # noqa: E402
+from granular_workflow import stage_files
 
 ENDIAN = {"<": "Little", ">": "Big", "|": "Native"}  # numpy dtype.str's first character
 
@@ -81,7 +80,7 @@ def _head(n_points, walls, sc):
             f'      <DataItem Dimensions="{n}" NumberType="Int" Format="XML">{ids}</DataItem>',
             "    </Topology>",
         ]
-    if walls is not None and h5run.is_couette(sc):
+    if walls is not None and stage_files.is_couette(sc):
         at["walls velocity"] = len(at)
         U, Lz = sc["geometry"]["walls"]["speed"], sc["geometry"]["box"][2]
         v = " ".join(f"{U if z > 0.5 * Lz else -U:.17g} 0 0" for z in walls[-1][:, 2])
@@ -96,17 +95,17 @@ def _head(n_points, walls, sc):
 
 
 def sidecar(src, dst):
-    f = h5run.open_h5(src)
+    f = stage_files.open_h5(src)
     fname = os.path.relpath(os.path.abspath(src), os.path.dirname(os.path.abspath(dst)))
-    times, pos = h5run.frames(f, "position")
-    wp = h5run.element("position", "walls") + "/value"
+    times, pos = stage_files.frames(f, "position")
+    wp = stage_files.element("position", "walls") + "/value"
     walls = f[wp] if wp in f else None
     attributes = []
     for name in ("velocity", "image"):
-        p = h5run.element(name) + "/value"
+        p = stage_files.element(name) + "/value"
         if p in f and f[p].shape[0] == pos.shape[0]:
             attributes.append((name, f[p]))
-    head, shared = _head([pos.shape[1]] + ([walls.shape[1]] if walls is not None else []), walls, h5run.scene(f))
+    head, shared = _head([pos.shape[1]] + ([walls.shape[1]] if walls is not None else []), walls, stage_files.scene(f))
     out = ['<?xml version="1.0" ?>', '<Xdmf Version="3.0" xmlns:xi="http://www.w3.org/2001/XInclude">', "  <Domain>"]
     out += head
     # Each frame a spatial collection of grains and walls: the Xdmf3 readers take only the

@@ -13,81 +13,13 @@ Families:
 Every scene keeps the base scene's seed unless the config lists seeds.
 """
 
-import copy
 import math
+
+from .studies import couette_scene, le_scene, theory_scene
 
 
 class FidelityError(ValueError):
     pass
-
-
-def _fmt(x):
-    return f"{x:g}"
-
-
-def theory_scene(e, phi, spec, seed):
-    """Smooth spheres at (e, phi) under Lees-Edwards, unit box and shear rate."""
-    t_end, transient = spec["t_star"], spec["transient"]
-    return {
-        "name": f"theory-e{_fmt(e)}-phi{_fmt(phi)}",
-        "seed": seed,
-        "geometry": {"kind": "lees-edwards", "box": [1.0, 1.0, 1.0], "shear_rate": 1.0},
-        "grains": {"count": spec["grains"], "solid_fraction": phi},
-        "collision": {"restitution": e},
-        # A slow compression where a fast one jams (above 0.55).
-        "initialise": {"temperature": 1e-3, "growth_rate": 0.02 if phi < 0.55 else 0.005},
-        "run": _run_block(t_end, transient, spec.get("sample", 0.05), spec.get("collisions")),
-    }
-
-
-def _run_block(t_end, transient, sample, budget=None):
-    """t_end (t*) or, where the spec sets one, a collision budget, whichever comes first."""
-    end = {"t_star": t_end}
-    if budget:
-        end["collisions"] = int(budget)
-    return {
-        "end": end,
-        "sample": {"t_star": sample},
-        "snapshots": {"t_star": [t_end]},
-        "free_times": {"t_star": transient},
-    }
-
-
-def le_scene(base, phi, spec, seed):
-    """The collision law of a paper run at phi under Lees-Edwards, its grains as large as in its cell."""
-    lx, ly, lz = base["geometry"]["box"]
-    n = spec["grains"]
-    side = (n * lx * ly * lz / base["grains"]["count"]) ** (1 / 3)
-    rate = 2 * base["geometry"]["walls"]["speed"] / lz
-    return {
-        "name": f"le-{base['name']}-phi{_fmt(phi)}",
-        "seed": seed,
-        "geometry": {"kind": "lees-edwards", "box": [side, side, side], "shear_rate": rate},
-        "grains": {"count": n, "solid_fraction": phi, "density": base["grains"].get("density", 2500.0)},
-        "collision": copy.deepcopy(base["collision"]),
-        "initialise": {"temperature": 1e-4, "growth_rate": 0.02 if phi < 0.55 else 0.005},
-        "run": _run_block(spec["t_star"], spec["transient"], spec.get("sample", 0.01), spec.get("collisions")),
-    }
-
-
-def couette_scene(base, phi, spec, seed, tag=None):
-    """A paper run between its walls at phi (its own packing speed), measured over the spec's window."""
-    s = copy.deepcopy(base)
-    s["name"] = f"couette-{base['name']}-phi{_fmt(phi)}" if tag is None else f"reading-{base['name']}-{tag}"
-    s["seed"] = seed
-    s["grains"]["solid_fraction"] = phi
-    t_end, transient = spec["t_star"], spec["transient"]
-    s["run"] = {
-        "end": {"t_star": t_end, **({"collisions": int(spec["collisions"])} if spec.get("collisions") else {})},
-        "sample": base["run"].get("sample", {"t_star": 0.005}),
-        "snapshots": {"t_star": [t_end]},
-        "free_times": {"t_star": transient},
-    }
-    s.setdefault("analysis", {})["spectra"] = {"window": [transient, t_end]}
-    # Dense cells pack slowly, or the compression jams short of phi (docs/MODEL.md).
-    if phi >= 0.58:
-        s.setdefault("initialise", {})["growth_rate"] = min(s.get("initialise", {}).get("growth_rate", 0.02), 0.003)
-    return s
 
 
 def gap_fraction(base, phi_gap):

@@ -1,16 +1,42 @@
-"""The paper's claims against our runs: one measure per claim kind (claims.yaml `measure`), the verdict
-rules, and the agreement over seeds. Data, no HTML: page.py renders the rows.
+"""The paper's claims (workflow/claims.yaml, the one home of the paper's numbers) against our runs:
+the paper's value of a claim (`value("meanP_B")` is 0.81, which figures draw beside ours), one
+measure per claim kind (claims.yaml `measure`), the verdict rules, and the agreement over seeds.
+Data, no HTML: pages.py renders the rows.
 
     rows = across_seeds([claims_table(Data(root), claims)] + [claims_table(Data(root, "~s2"), claims)])
 """
 
+import functools
 import math
 import os
 
 import numpy as np
+import yaml
 
-import h5run
-from page import fmt
+from . import stage_files
+from .formatting import fmt
+
+CLAIMS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "claims.yaml")
+
+
+@functools.lru_cache(maxsize=None)
+def _claims():
+    with open(CLAIMS) as f:
+        return {c["id"]: c for c in yaml.safe_load(f)}
+
+
+def claim(claim_id):
+    """The claim `claim_id` as claims.yaml states it (KeyError naming it if there is none)."""
+    return _claims()[claim_id]
+
+
+def value(claim_id):
+    """The paper's number of the claim `claim_id` (KeyError naming it if there is none)."""
+    claim = _claims()[claim_id]
+    if claim.get("paper") is None:
+        raise KeyError(f"{CLAIMS}: claim {claim_id} states no number")
+    return claim["paper"]
+
 
 NAN = float("nan")
 
@@ -30,7 +56,7 @@ class Data:
         key = (run, stage)
         if key not in self.files:
             p = self.path(run, stage)
-            self.files[key] = h5run.open_h5(p) if os.path.exists(p) else None
+            self.files[key] = stage_files.open_h5(p) if os.path.exists(p) else None
         return self.files[key]
 
     def need(self, run, stage):
@@ -46,8 +72,8 @@ class Data:
 def window_series(d, run):
     """P* of the wall and window the spectra stage used (the scene's analysis.spectra.window)."""
     s = d.need(run, "spectra")
-    pa = h5run.attrs(s["/pdf"])
-    t, p = h5run.stress(d.need(run, "run"), pa.get("wall", "top"))
+    pa = stage_files.attrs(s["/pdf"])
+    t, p = stage_files.stress(d.need(run, "run"), pa.get("wall", "top"))
     w = pa.get("window_t_star", [t[0], t[-1]])
     m = (t >= w[0]) & (t <= w[1])
     return p[m], f"{w[0]:g} < t* < {w[1]:g}"
@@ -55,8 +81,8 @@ def window_series(d, run):
 
 def m_mean_free_time(d, run):
     f = d.need(run, "run")
-    mft = h5run.mean_free_time(f)
-    e, c = h5run.free_times(f)
+    mft = stage_files.mean_free_time(f)
+    e, c = stage_files.free_times(f)
     mid = np.sqrt(e[:-1] * e[1:]) if e[0] > 0 else 0.5 * (e[:-1] + e[1:])
     n = c.sum()
     sd = math.sqrt(max(np.sum(c * (mid - mft) ** 2) / n, 0)) if n else NAN
@@ -65,19 +91,19 @@ def m_mean_free_time(d, run):
 
 def m_fraction_free_below_1ms(d, run):
     f = d.need(run, "run")
-    _, c = h5run.free_times(f)
-    v = h5run.fraction_free_below(f, 1e-3)
+    _, c = stage_files.free_times(f)
+    v = stage_files.fraction_free_below(f, 1e-3)
     return v, math.sqrt(v * (1 - v) / c.sum()), "interpolated on the log bins"
 
 
 def m_mean_pstar(d, run):
     p, w = window_series(d, run)
-    return float(p.mean()), h5run.block_error(p), w + ", block-averaged error"
+    return float(p.mean()), stage_files.block_error(p), w + ", block-averaged error"
 
 
 def m_skewness(d, run):
     p, w = window_series(d, run)
-    return h5run.skewness(p), h5run.block_skewness_error(p), w
+    return stage_files.skewness(p), stage_files.block_skewness_error(p), w
 
 
 def _largest_fall(p):
@@ -107,7 +133,7 @@ def _g_ratio(r0):
 
 def _slope(key):
     def m(d, run):
-        a = h5run.attrs(d.need(run, "spectra")["/fit"])
+        a = stage_files.attrs(d.need(run, "spectra")["/fit"])
         band = a.get(f"{key}_band_hz")
         return float(a[f"{key}_slope"]), float(a[f"{key}_slope_error"]), \
             f"periodogram fit {band[0]:g}-{band[1]:g} Hz, {a.get(f'{key}_points')} points"
@@ -158,7 +184,8 @@ def _W(l):
         per = f["/order/frames/crystal/W_hat"][()][:, k]
         per = per[np.isfinite(per)]
         err = float(np.std(per, ddof=1) / math.sqrt(len(per))) if len(per) > 1 else NAN
-        return float(f["/order/W_hat"][()][k]), err, f"{h5run.attrs(f['/order']).get('bonds')} bonds; error over frames"
+        bonds = stage_files.attrs(f["/order"]).get("bonds")
+        return float(f["/order/W_hat"][()][k]), err, f"{bonds} bonds; error over frames"
     return m
 
 

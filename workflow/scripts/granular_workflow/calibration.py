@@ -1,29 +1,75 @@
-#!/usr/bin/env python3
-"""The solid fraction at which each run, between its walls at the profile's size, gives the paper's
-number (docs/FIDELITY.md): results/<profile>/calibration.json.
+"""The calibration's runs (docs/FIDELITY.md, "The paper where its numbers hold"): each run whose paper
+number pins a state, between its own walls at the profile's size, over the solid fractions of
+config.yaml `calibration.<profile>.fit.<run>`, with every seed of `seeds`.
 
-    calibration.py --profile ci --spec JSON --claims workflow/claims.yaml --runs A B ... --out calibration.json \
-        SUMMARY.json...
+    points(spec, bases) -> {point name: scene}; point names "calib-<run>-phi<phi>-s<seed>"
 
-JSON is config.yaml's calibration.<profile>, as text. For each run under `fit`, the claim it is fitted
-to gives the observable, the paper's value and the tolerance (claims.yaml, the one home of the paper's
-numbers). Over the scan the seeds' mean is interpolated linearly in phi and its first crossing of the
-paper's value from below in phi is the calibrated phi; the interval is the stretch of phi around it
-where the seeds' spread (their min to max) overlaps the claim's tolerance band. A run under `follow`
-takes the phi of the run named. Secondary observables (`check`) are interpolated at the chosen phi:
-they are reported, never fitted.
+A run's calibration runs last `t_star` with the first `transient` left out of every average, except a
+run fitted `length: own` (run A, whose paper number belongs to its first 5e7 collisions): that one keeps
+its own end and averages over the whole run.
 """
 
-import argparse
-import json
+import copy
 import math
-import sys
 from collections import defaultdict
 
 import numpy as np
-import yaml
 
-import calibration_points as cpts
+from .formatting import short
+from .studies import couette_scene
+
+PREFIX = "calib"
+
+
+class CalibrationError(ValueError):
+    pass
+
+
+def name(run, phi, seed):
+    return f"{PREFIX}-{run}-phi{short(phi)}-s{seed}"
+
+
+def run_of(point):
+    """The paper run a point belongs to."""
+    return point.split("-")[1]
+
+
+def scene(base, phi, spec, fit, seed):
+    if fit.get("length") == "own":
+        s = copy.deepcopy(base)
+        s["grains"]["solid_fraction"] = phi
+        s["seed"] = seed
+        s["run"].pop("free_times", None)  # free times from the start, as the run's own
+    else:
+        s = couette_scene(base, phi, {"t_star": spec["t_star"], "transient": spec["transient"]}, seed)
+        if not fit.get("order"):
+            s["run"]["snapshots"] = {}
+    s["name"] = name(base["name"], phi, seed)
+    s["run"].pop("trajectory", None)  # the calibration needs the stresses and free times only
+    s.pop("analysis", None)
+    return s
+
+
+def needs_order(spec, run):
+    """Whether a run's calibration points measure the crystal (measure-order) for the check."""
+    return bool(spec["fit"][run].get("order"))
+
+
+def points(spec, bases):
+    """{name: scene} of every calibration run of one profile; bases: {run: scene} of the profile."""
+    out = {}
+    for run, fit in spec["fit"].items():
+        if run not in bases:
+            raise CalibrationError(f"fit.{run}: no scene for run {run} in this profile")
+        for phi in fit["solid_fraction"]:
+            for seed in spec["seeds"]:
+                s = scene(bases[run], phi, spec, fit, seed)
+                out[s["name"]] = s
+    for run, source in spec.get("follow", {}).items():
+        if source not in spec["fit"]:
+            raise CalibrationError(f"follow.{run}: '{source}' is not a run under fit")
+    return out
+
 
 BRACKET = 0.01  # the widest step of phi allowed around a crossing (config grids are at most this)
 FLAT = 0.03  # an interval wider than this: the observable is flat within the tolerance there
@@ -50,7 +96,7 @@ def band(claim):
         return sorted([p * (1 - tol), p * (1 + tol)])
     if claim["kind"] == "abs":
         return [p - claim["tol"], p + claim["tol"]]
-    raise cpts.CalibrationError(f"claim {claim['id']}: a '{claim['kind']}' claim pins no state")
+    raise CalibrationError(f"claim {claim['id']}: a '{claim['kind']}' claim pins no state")
 
 
 def _finite(x):
@@ -121,12 +167,12 @@ def fit_run(run, fit, claim, summaries):
     target = claim["paper"]
     where = f"fit.{run}.solid_fraction"
     if len(phis) < 2:
-        raise cpts.CalibrationError(f"{where}: run {run} has fewer than two measured solid fractions")
+        raise CalibrationError(f"{where}: run {run} has fewer than two measured solid fractions")
     found = first_crossing(phis, mean, target)
     notes = []
     if found is None:
         if not fit.get("nearest"):
-            raise cpts.CalibrationError(
+            raise CalibrationError(
                 f"{where}: run {run}'s {measure} ({', '.join(f'{m:.3g}' for m in mean)} over phi "
                 f"{phis[0]:g} to {phis[-1]:g}) never crosses the paper's {target:g} ({claim['id']}): widen the scan")
         # The scan cannot reach the paper's number (a packing limit): the point nearest it, in ratio.
@@ -195,11 +241,11 @@ def calibrate(spec, claims, summaries, runs):
     by_id = {c["id"]: c for c in claims}
     per_run = defaultdict(list)
     for s in summaries:
-        per_run[cpts.run_of(s["name"])].append(s)
+        per_run[run_of(s["name"])].append(s)
     out = {}
     for run, fit in spec["fit"].items():
         if fit["claim"] not in by_id:
-            raise cpts.CalibrationError(f"fit.{run}.claim: '{fit['claim']}' is not in claims.yaml")
+            raise CalibrationError(f"fit.{run}.claim: '{fit['claim']}' is not in claims.yaml")
         out[run] = fit_run(run, fit, by_id[fit["claim"]], per_run[run])
     for run, source in spec.get("follow", {}).items():
         s = out[source]
@@ -208,44 +254,10 @@ def calibrate(spec, claims, summaries, runs):
                               f"nearest grains)"], "points": []}
     missing = [r for r in runs if r not in out]
     if missing:
-        raise cpts.CalibrationError(f"runs {', '.join(missing)} are neither fitted nor followed")
+        raise CalibrationError(f"runs {', '.join(missing)} are neither fitted nor followed")
     return {r: out[r] for r in runs}
 
 
 def fitted_claims(cal):
     """The claim ids a calibration was fitted to: they are no evidence at the calibrated state."""
     return sorted({c for rec in cal["runs"].values() for c in rec["fitted_to"]})
-
-
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--spec", required=True)
-    ap.add_argument("--claims", required=True)
-    ap.add_argument("--profile", required=True)
-    ap.add_argument("--runs", nargs="+", required=True)
-    ap.add_argument("--out", required=True)
-    ap.add_argument("summaries", nargs="+")
-    a = ap.parse_args()
-    spec = json.loads(a.spec)
-    with open(a.claims) as f:
-        claims = yaml.safe_load(f)
-    summaries = []
-    for p in a.summaries:
-        with open(p) as f:
-            summaries.append(json.load(f))
-    try:
-        runs = calibrate(spec, claims, summaries, a.runs)
-    except cpts.CalibrationError as e:
-        print(f"config/config.yaml: calibration.{a.profile}.{e}", file=sys.stderr)
-        sys.exit(2)
-    out = {"profile": a.profile, "length": {"t_star": spec["t_star"], "transient": spec["transient"]},
-           "seeds": spec["seeds"], "runs": runs}
-    with open(a.out, "w") as f:
-        json.dump(out, f, indent=1)
-    for run, r in runs.items():
-        print(f"{run}: phi {r['phi']:.4g} [{r['interval'][0]:.4g}, {r['interval'][1]:.4g}] from {r['from']}",
-              file=sys.stderr)
-
-
-if __name__ == "__main__":
-    main()

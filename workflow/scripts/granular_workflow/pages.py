@@ -1,38 +1,20 @@
 """The report's page, rendered from data: the one home of escaping, number formatting, tables and
-embedded figures and movies (report.py gathers the data; tradeoff_report.py renders its section with these).
+embedded figures and movies (report.py gathers the data; tradeoff_report.py renders the tradeoff page with these).
 
     page.render(head, claims=rows, figures=[Figure(...)], ...) -> one self-contained HTML page
 """
 
 import base64
-import html
 import json
 import math
 import os
 from dataclasses import dataclass, field
 
+from .formatting import esc, fmt
+
 
 class Raw(str):
     """A table cell that is HTML already (a <code>, a <b>): table() does not escape it."""
-
-
-def esc(x):
-    """Text as HTML: &, <, >, and both quotes."""
-    return html.escape(str(x))
-
-
-def fmt(v, digits=3):
-    """A number in `digits` significant digits: '-' where there is none (None), 'n/a' where it is not
-    finite, exponent form below 1e-3 and from 1e4 on; text as it is."""
-    if v is None:
-        return "-"
-    if isinstance(v, str):
-        return v
-    if not math.isfinite(v):
-        return "n/a"
-    if v != 0 and (abs(v) < 1e-3 or abs(v) >= 1e4):
-        return f"{v:.{digits - 1}e}"
-    return f"{v:.{digits}g}"
 
 
 class Classed:
@@ -223,7 +205,7 @@ class Page:
     wl: list = None  # the W_l table's CSV rows (header first); None: no table
     figures: list = field(default_factory=list)
     costs: list = field(default_factory=list)
-    tradeoff: "Tradeoff" = None  # tradeoff_report.study
+    tradeoff: "Tradeoff" = None  # tradeoff.study
     scenes: list = field(default_factory=list)  # (run, scene dict)
     provenance: list = field(default_factory=list)
     calibrated: Calibrated = None
@@ -439,7 +421,7 @@ def knobs(p, i):
 
 
 def _mean_p_table(d):
-    """The cheapest point of the sweep that gets the mean P* within X % (tradeoff_report.cheapest)."""
+    """The cheapest point of the sweep that gets the mean P* within X % (tradeoff.cheapest)."""
     p, ref, c = d["points"], d["reference"], d["cheapest"]
     floor = c["floor"]
     rows = []
@@ -519,7 +501,7 @@ def _finite_size(run, fs):
 
 
 def _ci(runs, profile):
-    """What each ci run misses by, where the sweep has it as a point (tradeoff_report.ci_index)."""
+    """What each ci run misses by, where the sweep has it as a point (tradeoff.ci_index)."""
     out = []
     for run, d in runs.items():
         p, i = d["points"], d["ci"]
@@ -561,12 +543,12 @@ TRADEOFF_INTRO = ("<p>Each point of the sweep (<code>config/config.yaml: tradeof
 @dataclass
 class Tradeoff:
     profile: str
-    runs: dict  # run -> tradeoff_report.read's record with its "cheapest", "ci" and "with_low_slope"
+    runs: dict  # run -> tradeoff.read's record with its "cheapest", "ci" and "with_low_slope"
     figures: list
 
 
 def tradeoff_html(t):
-    """The speed-against-accuracy section (tradeoff_report.study)."""
+    """The speed-against-accuracy section (tradeoff.study)."""
     parts = ["<h2 id=\"tradeoff\">Speed against accuracy</h2>", TRADEOFF_INTRO.format(profile=esc(t.profile)),
              CI_TEXT, _ci(t.runs, t.profile)]
     for run, d in t.runs.items():

@@ -2,23 +2,21 @@
 
     figNN.py --in FILE [FILE ...] --png OUT.png --pdf OUT.pdf
 
-Files are given in the order of FIGURES in workflow/scripts/figure_list.py. Each script is a function
+Files are given in the order of FIGURES in figure_list.py. Each script is a function
 of its data and an Axes, plot(ax, *files) -> a note for the bottom of the figure or None, which a
 notebook, a test or the report may call; main(doc, plot, n_in) is the command line around it.
 """
 
 import argparse
 import os
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(__file__))
-import h5run  # noqa: E402,F401
+from . import stage_files  # noqa: E402
 
 WIDTH, HEIGHT = 6.4, 4.4
 COLORS = {"A": "#444444", "B": "#1f77b4", "C": "#d62728", "D": "#2ca02c", "E": "#9467bd", "F": "#8c564b",
@@ -80,13 +78,13 @@ def main(doc, plot, n_in, argv=None, **figure_kw):
     """The command line of a figure script: open its --in files (HDF5), plot them on one Axes, save."""
     a = args(doc, n_in, argv)
     fig, ax = figure(**figure_kw)
-    note = plot(ax, *[h5run.open_h5(p) for p in a.inputs])
+    note = plot(ax, *[stage_files.open_h5(p) for p in a.inputs])
     save(fig, (a.png, a.pdf), note)
 
 
 def run_label(f):
     """'run E (1074 grains, phi 0.6, e 0.93, smooth)' from a file's recorded scene."""
-    sc = h5run.scene(f)
+    sc = stage_files.scene(f)
     c = sc.get("collision", {})
     mu = c.get("friction", 0.0) or 0.0
     rough = "smooth" if mu == 0 else f"mu {mu:g}, beta0 {c.get('beta0')}"
@@ -99,7 +97,7 @@ def run_label(f):
 
 def short_label(f):
     """'C: phi 0.565, e 0.93, smooth'"""
-    sc = h5run.scene(f)
+    sc = stage_files.scene(f)
     c = sc.get("collision", {})
     mu = c.get("friction", 0.0) or 0.0
     rough = "smooth" if mu == 0 else f"mu {mu:g}"
@@ -112,13 +110,13 @@ def inset(ax, bounds):
 
 
 def pstar_series(f, wall="top"):
-    t, p = h5run.stress(f, wall)
+    t, p = stage_files.stress(f, wall)
     return t, p
 
 
 def pdf_of(spec):
     g = spec["/pdf"]
-    return g["P_star"][()], g["density"][()], h5run.attrs(g)
+    return g["P_star"][()], g["density"][()], stage_files.attrs(g)
 
 
 def pstar_plot(ax, f, s, paper_window, every=1, paper_mean=None, title=None, inset_loc=None):
@@ -134,7 +132,7 @@ def pstar_plot(ax, f, s, paper_window, every=1, paper_mean=None, title=None, ins
     # The paper thins Fig 6 to every 20th of ~50000 samples; a short run keeps
     # the same number of plotted points at most (all of them when fewer).
     every = max(1, min(every, len(t) // 2500))
-    ax.plot(t[::every], p[::every], color=COLORS.get(h5run.scene(f)["name"], "k"), lw=0.6)
+    ax.plot(t[::every], p[::every], color=COLORS.get(stage_files.scene(f)["name"], "k"), lw=0.6)
     ax.axvspan(w[0], w[1], color="0.92", zorder=-1, lw=0)
     ax.axhline(pa["mean"], color="k", ls=":", lw=0.8, label=f"mean over window {pa['mean']:.3g}")
     if paper_mean is not None:

@@ -4,21 +4,18 @@
 Pareto front (no cheaper point is as accurate). Error bars: the spread over seeds. Hollow squares
 on the mean P* panel: the block-averaged standard error each run claims for itself.
 
-    figtradeoff.py --in tradeoff.h5 --run B --png OUT.png --pdf OUT.pdf
+    tradeoff_figure.py --in tradeoff.h5 --run B --png OUT.png --pdf OUT.pdf
 """
 
 import argparse
-import os
 import sys
 
 import matplotlib.ticker as ticker
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import style  # noqa: E402
-import tradeoff_report  # noqa: E402
+from granular_workflow import figure_style, tradeoff
 
-plt = style.plt
+plt = figure_style.plt
 
 PANELS = [  # dataset, label, scale (100: percent)
     ("err_mean_P", "mean P*: |error| (%)", 100),
@@ -57,7 +54,7 @@ def pareto(cost, err):
 
 def plot(axs, d, ref, run):
     """The six panels (PANELS) on a 2 x 3 array of Axes, from one run's points `d` and reference `ref`
-    (tradeoff_report.read)."""
+    (tradeoff.read)."""
     fig = axs.flat[0].figure
     axis = np.array([x.decode() if isinstance(x, bytes) else x for x in d["axis"]])
     cost = d["cpu"]
@@ -109,13 +106,13 @@ def main():
     ap.add_argument("--png", required=True)
     ap.add_argument("--pdf", required=True)
     a = ap.parse_args()
-    data = tradeoff_report.read(a.inp)
+    data = tradeoff.read(a.inp)
     if a.run not in data:
-        print(f"figtradeoff: {a.inp}: no run '{a.run}'", file=sys.stderr)
+        print(f"tradeoff_figure: {a.inp}: no run '{a.run}'", file=sys.stderr)
         sys.exit(2)
     fig, axs = plt.subplots(2, 3, figsize=(11, 6.4), constrained_layout=True)
     plot(axs, data[a.run]["points"], data[a.run]["reference"], a.run)
-    style.save(fig, (a.png, a.pdf))
+    figure_style.save(fig, (a.png, a.pdf))
 
 
 if __name__ == "__main__":

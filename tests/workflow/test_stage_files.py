@@ -1,18 +1,15 @@
-"""The readers of workflow/scripts/h5run.py against files whose contents are known
+"""The readers of workflow/scripts/granular_workflow/stage_files.py against files whose contents are known
 (written here with h5py, as a stage lays them out: docs/FORMAT.md), their refusals,
 and the statistics helpers against closed forms. Parametrised, one case a row."""
 
 import json
 import math
-import os
-import sys
 
 import h5py
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts"))
-import h5run  # noqa: E402
+from granular_workflow import stage_files
 
 
 def _run_file(path, *, strings_as="fixed", free_times=True, repeats=True):
@@ -52,26 +49,26 @@ def _run_file(path, *, strings_as="fixed", free_times=True, repeats=True):
 
 @pytest.mark.parametrize("strings_as", ["fixed", "variable"])
 def test_scene_and_parameters_in_either_string_form(tmp_path, strings_as):
-    f = h5run.open_h5(_run_file(tmp_path / "run.h5", strings_as=strings_as))
-    assert h5run.scene(f)["geometry"]["kind"] == "couette"
-    assert h5run.cpu_seconds(f) == 2.5
-    assert h5run.diameter(f) == 0.05
+    f = stage_files.open_h5(_run_file(tmp_path / "run.h5", strings_as=strings_as))
+    assert stage_files.scene(f)["geometry"]["kind"] == "couette"
+    assert stage_files.cpu_seconds(f) == 2.5
+    assert stage_files.diameter(f) == 0.05
 
 
 @pytest.mark.parametrize("wall, level", [("top", 2.0), ("bottom", 4.0), ("mean", 3.0)])
 def test_wall_stress(tmp_path, wall, level):
-    t, p = h5run.stress(h5run.open_h5(_run_file(tmp_path / "run.h5")), wall)
+    t, p = stage_files.stress(stage_files.open_h5(_run_file(tmp_path / "run.h5")), wall)
     assert len(t) == 5 and np.all(p == level)
 
 
 def test_free_times_and_repeats(tmp_path):
-    f = h5run.open_h5(_run_file(tmp_path / "run.h5"))
-    edges, counts = h5run.free_times(f)
+    f = stage_files.open_h5(_run_file(tmp_path / "run.h5"))
+    edges, counts = stage_files.free_times(f)
     assert list(counts) == [1.0, 3.0] and len(edges) == 3
-    assert h5run.mean_free_time(f) == 4e-3
+    assert stage_files.mean_free_time(f) == 4e-3
     # a quarter of the free times lie below 1e-3 s (the first bin's upper edge)
-    assert h5run.fraction_free_below(f, 1e-3) == pytest.approx(0.25)
-    r = h5run.repeats(f)
+    assert stage_files.fraction_free_below(f, 1e-3) == pytest.approx(0.25)
+    r = stage_files.repeats(f)
     assert r["share"] == pytest.approx(2 / 8)
     assert r["free_time_share"] == pytest.approx(1 / 4)
     assert r["virial_share"] == pytest.approx(1 / 4)
@@ -83,10 +80,10 @@ def test_free_times_and_repeats(tmp_path):
     (False, False, True, True),   # a run that recorded no free times
 ])
 def test_what_older_or_smaller_runs_lack(tmp_path, free_times, repeats, mft_nan, repeats_none):
-    f = h5run.open_h5(_run_file(tmp_path / "run.h5", free_times=free_times, repeats=repeats))
-    assert math.isnan(h5run.mean_free_time(f)) == mft_nan
-    assert (h5run.repeats(f) is None) == repeats_none
-    assert (h5run.repeat_free_times(f) is None) == (not (free_times and repeats))
+    f = stage_files.open_h5(_run_file(tmp_path / "run.h5", free_times=free_times, repeats=repeats))
+    assert math.isnan(stage_files.mean_free_time(f)) == mft_nan
+    assert (stage_files.repeats(f) is None) == repeats_none
+    assert (stage_files.repeat_free_times(f) is None) == (not (free_times and repeats))
 
 
 @pytest.mark.parametrize("content, error", [
@@ -97,17 +94,17 @@ def test_open_refuses_what_is_not_hdf5(tmp_path, content, error):
     p = tmp_path / "bad.h5"
     p.write_bytes(content)
     with pytest.raises(error):
-        h5run.open_h5(p)
+        stage_files.open_h5(p)
 
 
 def test_missing_paths_are_key_errors_naming_them(tmp_path):
     with h5py.File(tmp_path / "empty.h5", "w"):
         pass
-    f = h5run.open_h5(tmp_path / "empty.h5")
+    f = stage_files.open_h5(tmp_path / "empty.h5")
     with pytest.raises(KeyError, match="statistics"):
-        h5run.free_times(f)
+        stage_files.free_times(f)
     with pytest.raises(KeyError, match="wall_normal_stress_top"):
-        h5run.stress(f, "top")
+        stage_files.stress(f, "top")
 
 
 @pytest.mark.parametrize("name, particles, path", [
@@ -116,7 +113,7 @@ def test_missing_paths_are_key_errors_naming_them(tmp_path):
     ("position", "walls", "/particles/walls/position"),
 ])
 def test_element_paths(name, particles, path):
-    assert h5run.element(name, particles) == path
+    assert stage_files.element(name, particles) == path
 
 
 @pytest.mark.parametrize("geometry, gamma, seconds", [
@@ -126,8 +123,8 @@ def test_element_paths(name, particles, path):
 ])
 def test_time_units(geometry, gamma, seconds):
     sc = {"geometry": geometry}
-    assert h5run.shear_rate(sc) == gamma
-    assert h5run.seconds_per_time_unit(sc) == seconds
+    assert stage_files.shear_rate(sc) == gamma
+    assert stage_files.seconds_per_time_unit(sc) == seconds
 
 
 @pytest.mark.parametrize("window, t0, t1, expected", [
@@ -136,15 +133,15 @@ def test_time_units(geometry, gamma, seconds):
     ((150, 165), 0, 10, (6.0, 6.6, True)),   # a paper window on a short run: mapped by fractions of 250 t*
 ])
 def test_clip_window(window, t0, t1, expected):
-    lo, hi, clipped = h5run.clip_window(window, t0, t1)
+    lo, hi, clipped = stage_files.clip_window(window, t0, t1)
     assert (lo, hi) == pytest.approx(expected[:2]) and clipped == expected[2]
 
 
 def test_block_error_of_white_noise_is_sigma_over_root_n():
     rng = np.random.default_rng(1)
     x = rng.normal(0, 2.0, 100000)
-    assert h5run.block_error(x) == pytest.approx(2.0 / math.sqrt(len(x)), rel=0.5)
-    assert math.isnan(h5run.block_error([1.0, 2.0]))
+    assert stage_files.block_error(x) == pytest.approx(2.0 / math.sqrt(len(x)), rel=0.5)
+    assert math.isnan(stage_files.block_error([1.0, 2.0]))
 
 
 @pytest.mark.parametrize("x, skew", [
@@ -153,5 +150,5 @@ def test_block_error_of_white_noise_is_sigma_over_root_n():
     ([5.0, 5.0], float("nan")),
 ])
 def test_skewness(x, skew):
-    s = h5run.skewness(x)
+    s = stage_files.skewness(x)
     assert (math.isnan(s) and math.isnan(skew)) or s == pytest.approx(skew)

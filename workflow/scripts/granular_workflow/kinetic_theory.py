@@ -77,7 +77,7 @@ Contact values g0 (the pair distribution at contact):
 
 Command line (prints a table):
 
-    /usr/bin/python3 workflow/scripts/kinetic_theory.py --phi 0.1 0.3 0.565 --e 0.84 --theory lsjc
+    /usr/bin/python3 workflow/scripts/granular_workflow/kinetic_theory.py --phi 0.1 0.3 0.565 --e 0.84 --theory lsjc
 """
 
 import argparse

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-import h5run
+from . import stage_files
 
 GROUP = "/statistics/gap_profile"
 CENTRES, VOLUME, V, VV = 0, 1, slice(2, 5), slice(5, 8)  # the quantities of a slab (gap_profile.hpp)
@@ -34,10 +34,10 @@ def profile(f, start=None):
     scene's steady start; a run that never got there: its last block), as a dict of arrays by slab:
     z (centres), edges, phi (solid fraction), n (centres per slab volume), u (3 x slabs, m/s; NaN in a
     slab no centre visited), T (<|v - u|^2> / 3, (m/s)^2), and window (t0, t1) and samples."""
-    sc = h5run.scene(f)
-    g = h5run.need(f, GROUP)
+    sc = stage_files.scene(f)
+    g = stage_files.need(f, GROUP)
     edges = g["edges"][()]
-    per = h5run.seconds_per_time_unit(sc)
+    per = stage_files.seconds_per_time_unit(sc)
     end = g["block_end"][()] / per
     begin = np.concatenate([[0.0], end[:-1]])
     start = steady_start(sc) if start is None else start
@@ -80,7 +80,7 @@ def bulk(prof, sc):
     lz = sc["geometry"]["box"][2]
     z, ux = prof["z"], prof["u"][0]
     mid = (z > 0.25 * lz) & (z < 0.75 * lz) & np.isfinite(ux)
-    rate = float(np.polyfit(z[mid], ux[mid], 1)[0] / h5run.shear_rate(sc)) if mid.sum() > 1 else float("nan")
+    rate = float(np.polyfit(z[mid], ux[mid], 1)[0] / stage_files.shear_rate(sc)) if mid.sum() > 1 else float("nan")
     phi = float(np.mean(prof["phi"][(z > 0.25 * lz) & (z < 0.75 * lz)]))
     return rate, phi
 
@@ -88,7 +88,7 @@ def bulk(prof, sc):
 def shear_rate(prof, sc):
     """du_x/dz by slab (central differences), over the nominal rate."""
     with np.errstate(invalid="ignore"):
-        return np.gradient(prof["u"][0], prof["z"]) / h5run.shear_rate(sc)
+        return np.gradient(prof["u"][0], prof["z"]) / stage_files.shear_rate(sc)
 
 
 def wall_slip(prof, sc, sigma):
@@ -111,9 +111,9 @@ def crystal(run, order, edges, start):
     """Crystalline fraction by slab of the grains' centres, over the order.h5 frames from `start`
     on (the files' time unit), with the positions of the run.h5 snapshots at those times; NaN in a
     slab with no centre, None when no analysed frame is in the window."""
-    times = h5run.need(order, "/order/time")[()]
-    flags = h5run.need(order, "/order/crystalline")
-    t_pos, pos = h5run.frames(run)
+    times = stage_files.need(order, "/order/time")[()]
+    flags = stage_files.need(order, "/order/crystalline")
+    t_pos, pos = stage_files.frames(run)
     use = [k for k, t in enumerate(times) if t >= start * (1 - 1e-9)] or ([len(times) - 1] if len(times) else [])
     if not use:
         return None
@@ -133,13 +133,13 @@ def couette_rheology(run, prof, start=None):
     """A Couette run's rheology over the steady window: mu = wall shear stress / wall normal stress
     (both walls' means), the inertial number I with the bulk shear rate and with the nominal 2U/Lz
     (P* = P / (rho_p sigma^2 gamma^2), so I = (gamma_used / gamma) / sqrt(P*)), the bulk's solid fraction."""
-    sc = h5run.scene(run)
+    sc = stage_files.scene(run)
     start = steady_start(sc) if start is None else start
-    t, P = h5run.stress(run, "mean")
+    t, P = stage_files.stress(run, "mean")
     m = t >= start
     if not m.any():
         m = t >= t[len(t) // 2]
-    _, tau = h5run.stress(run, "mean", "wall_shear_stress")
+    _, tau = stage_files.stress(run, "mean", "wall_shear_stress")
     p, s = float(P[m].mean()), float(tau[m].mean())
     rate, phi = bulk(prof, sc)
     return _rheology(s / p if p > 0 else float("nan"), p, rate, phi)
@@ -148,9 +148,9 @@ def couette_rheology(run, prof, start=None):
 def lees_edwards_rheology(run, prof, start=None):
     """Lees-Edwards: mu = -P_zx / P_zz of the pressure tensor (in rho_p sigma^2 gamma^2, so
     I = 1 / sqrt(P_zz)), the imposed rate the bulk rate."""
-    sc = h5run.scene(run)
+    sc = stage_files.scene(run)
     start = steady_start(sc) if start is None else start
-    t, P = h5run.observable(run, "stress_tensor")
+    t, P = stage_files.observable(run, "stress_tensor")
     m = t >= start
     zz, zx = float(P[m, 2, 2].mean()), float(P[m, 2, 0].mean())
     rate, _ = bulk(prof, sc)

@@ -1,0 +1,20 @@
+"""What the workflow's scripts share. The entry points are the scripts beside this package
+(workflow/scripts/*.py, one per rule); they import it as `granular_workflow`, the rules as
+`scripts.granular_workflow` (Snakemake puts workflow/ on the path), the tests through pytest.ini.
+
+  stage_files     reading the four stage files: run.h5, gr.h5, order.h5, spectra.h5 (H5MD)
+  claims          the paper's claims (workflow/claims.yaml): its numbers, our measure, the verdicts
+  formatting      numbers and text as pages and names spell them
+  pages           the report's and the tradeoff page's HTML, and calibrated.md
+  figure_list     which figure reads which run's files
+  figure_style    the figures' look and their command line
+  gap_profile     profiles across the gap, wall slip, the bulk, mu and I (run.h5 gap_profile)
+  rheology_table  rheology.csv: its rows, written and read
+  kinetic_theory  kinetic theory of sheared smooth spheres (the fidelity study's reference)
+  scene_schema    the scene schema's first error, as one line
+  studies         what the studies share: a point's scene, a finished point's summary
+  fidelity        the fidelity study's points
+  fidelity_report the fidelity study's findings, for the pages
+  calibration     the calibration's points and the fit of each run's solid fraction
+  tradeoff        the speed-against-accuracy sweep: its points, scenes and findings
+"""
