@@ -1,4 +1,5 @@
-"""The report's verdicts (granular_workflow/claims.py): one claim's rule (verdict) and the agreement over seeds (across_seeds)."""
+"""The report's verdicts (granular_workflow/claims.py): one claim's rule (verdict) and the agreement over
+seeds (across_seeds)."""
 
 import math
 
