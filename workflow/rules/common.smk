@@ -279,6 +279,8 @@ def study_point(wc):
 
 def _study_base_scene(wildcards):
     """The profile's scene a point derives from (theory points derive from none)."""
+    if wildcards.study.startswith("studies/"):
+        return [USER_STUDY.base_file]
     family, rest = wildcards.point.split("-", 1)
     run = rest.split("-", 1)[0]
     return [scene_file(wildcards.profile, run)] if family != "theory" else []
@@ -290,6 +292,73 @@ def _summary_inputs(wc):
     couette = study_point(wc)["geometry"]["kind"] == "couette"
     wants = STUDY_NEEDS_ORDER.get(wc.study, {}).get((wc.profile, wc.point), True)
     return [f"{d}/run.h5"] + ([f"{d}/order.h5"] if couette and wants else [])
+
+
+# ---- a study in one file: the functions of rules/studies.smk
+def _profile_bases(profile):
+    """{run: scene} of a profile's scenes at hand."""
+    if profile not in PROFILES:
+        return None
+    bases = {}
+    for run in RUNS:
+        if os.path.exists(scene_file(profile, run)):
+            with open(scene_file(profile, run)) as f:
+                bases[run] = json.load(f)
+    return bases
+
+
+def _owners(profile):
+    """scene key -> (study, point) of the fidelity and calibration points of a profile, where that
+    point's folder can give every file a study needs (the stages are rules of any study point)."""
+    out = {}
+    for study in ("calibration", "fidelity"):
+        for point, scene in STUDIES.get(study, {}).get(profile, {}).items():
+            out.setdefault(study_file.scene_key(scene), (study, point))
+    return out
+
+
+def load_user_study(study):
+    """config/studies/<study>.yaml (or the study file at the path `study`) as a Study, its points
+    registered in STUDIES, each point's folder its own or that of the fidelity or calibration point
+    that is the same run (USER_STUDY_DIRS)."""
+    path = study if study.endswith((".yaml", ".yml")) else os.path.join(ROOT, "config", "studies", f"{study}.yaml")
+    study = study_file.load(os.path.abspath(path), ROOT, _profile_bases)
+    name = study.name
+    study.file = path
+    study.base_file = (scene_file(study.profile, study.base) if study.base in RUNS
+                       else os.path.join(ROOT, study.base))
+    owners = _owners(study.profile)
+    own = {}
+    for point, scene in study.points.items():
+        owner = owners.get(study_file.scene_key(scene))
+        if owner:
+            USER_STUDY_DIRS[point] = (f"{RES}/{study.profile}/{owner[0]}/{owner[1]}", f"{owner[0]}/{owner[1]}")
+        else:
+            own[point] = scene
+            USER_STUDY_DIRS[point] = (f"{RES}/{study.profile}/studies/{name}/{point}", None)
+    STUDIES[f"studies/{name}"] = {study.profile: own}
+    return study
+
+
+USER_STUDY_DIRS = {}  # point -> (its folder, the study/point it reuses or None)
+
+
+def user_study_dir():
+    return f"{RES}/{USER_STUDY.profile}/studies/{USER_STUDY.name}"
+
+
+def user_study_point_files():
+    return [f"{d}/{stage}.h5" for d, _ in USER_STUDY_DIRS.values() for stage in ["run"] + USER_STUDY.measure]
+
+
+def user_study_manifest():
+    """Each point's folder, values, seed and the run it reuses, for study_table.py."""
+    return {p: {"dir": d, "values": USER_STUDY.values[p], "seed": USER_STUDY.points[p]["seed"], "reuses": r}
+            for p, (d, r) in USER_STUDY_DIRS.items()}
+
+
+def user_study_figures():
+    return [f"{user_study_dir()}/figures/{m}.png" for m in USER_STUDY.plot]
 
 
 # ---- the fidelity study: the functions of rules/fidelity.smk

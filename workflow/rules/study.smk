@@ -1,16 +1,17 @@
 # The derived runs of a study, one folder a point:
 #   results/<profile>/<study>/<point>/{scene.json,init.h5,run.h5,order.h5,summary.json}
 # STUDIES[study][profile][point] is the point's scene, derived when the workflow
-# is parsed: the fidelity study's (fidelity.smk) and the calibration's
-# (calibration.smk). A point named <family>-<run>-... derives from the
-# profile's scene of that run; theory points from none.
+# is parsed: the fidelity study's (fidelity.smk), the calibration's
+# (calibration.smk) and a study file's (studies.smk, study "studies/<name>").
+# A point named <family>-<run>-... derives from the profile's scene of that
+# run, a study file's point from its base; theory points from none.
 
 STUDY_NEEDS_ORDER = {}  # study -> (profile, point) -> whether the summary reads order.h5
 
 
 wildcard_constraints:
     point="[A-Za-z0-9_.+-]+",
-    study="fidelity|calibration",
+    study="fidelity|calibration|studies/[A-Za-z0-9_-]+",
 
 
 localrules:
@@ -68,6 +69,34 @@ rule study_order:
         f"{RES}/{{profile}}/{{study}}/{{point}}/order.log",
     params:
         prog=prog("measure-order"),
+    shell:
+        "{params.prog} --config {input.scene} --in {input.run} --out {output} > {log} 2>&1"
+
+
+rule study_gr:
+    input:
+        scene=f"{RES}/{{profile}}/{{study}}/{{point}}/scene.json",
+        run=f"{RES}/{{profile}}/{{study}}/{{point}}/run.h5",
+    output:
+        f"{RES}/{{profile}}/{{study}}/{{point}}/gr.h5",
+    log:
+        f"{RES}/{{profile}}/{{study}}/{{point}}/gr.log",
+    params:
+        prog=prog("measure-gr"),
+    shell:
+        "{params.prog} --config {input.scene} --in {input.run} --out {output} > {log} 2>&1"
+
+
+rule study_spectra:
+    input:
+        scene=f"{RES}/{{profile}}/{{study}}/{{point}}/scene.json",
+        run=f"{RES}/{{profile}}/{{study}}/{{point}}/run.h5",
+    output:
+        f"{RES}/{{profile}}/{{study}}/{{point}}/spectra.h5",
+    log:
+        f"{RES}/{{profile}}/{{study}}/{{point}}/spectra.log",
+    params:
+        prog=prog("spectra"),
     shell:
         "{params.prog} --config {input.scene} --in {input.run} --out {output} > {log} 2>&1"
 

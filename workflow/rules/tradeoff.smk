@@ -63,7 +63,7 @@ rule tradeoff:
 # Each stage job first writes its derived scene (the base scene of the profile
 # with the point's knobs, tradeoff_points.py), then runs the stage on it: one
 # job, not two (a Snakemake job costs about a second here).
-MAKE_SCENE = f"{PY} {{input.code}} --base {{input.base}} --out {{output.scene}}"
+MAKE_SCENE = f"{PY} {{input.script}} --base {{input.base}} --out {{output.scene}}"
 
 
 # One packing serves every t*, sample and tc of its size and seed.

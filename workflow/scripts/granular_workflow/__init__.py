@@ -13,6 +13,7 @@
   kinetic_theory  kinetic theory of sheared smooth spheres (the fidelity study's reference)
   scene_schema    the scene schema's first error, as one line
   studies         what the studies share: a point's scene, a finished point's summary
+  study_file      a study in one file (config/studies/*.yaml): checked, expanded into its points
   fidelity        the fidelity study's points
   fidelity_report the fidelity study's findings, for the pages
   calibration     the calibration's points and the fit of each run's solid fraction

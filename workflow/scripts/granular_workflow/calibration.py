@@ -16,7 +16,7 @@ from collections import defaultdict
 import numpy as np
 
 from .formatting import short
-from .studies import couette_scene
+from . import study_file
 
 PREFIX = "calib"
 
@@ -35,19 +35,21 @@ def run_of(point):
 
 
 def scene(base, phi, spec, fit, seed):
+    """A point of the scan: a study-file point (study_file.point_scene) of the run at phi, over the
+    calibration's length, measuring the crystal where the run's fit checks it; a run fitted
+    `length: own` keeps its own run and averages from its start."""
     if fit.get("length") == "own":
         s = copy.deepcopy(base)
         s["grains"]["solid_fraction"] = phi
         s["seed"] = seed
         s["run"].pop("free_times", None)  # free times from the start, as the run's own
-    else:
-        s = couette_scene(base, phi, {"t_star": spec["t_star"], "transient": spec["transient"]}, seed)
-        if not fit.get("order"):
-            s["run"]["snapshots"] = {}
-    s["name"] = name(base["name"], phi, seed)
-    s["run"].pop("trajectory", None)  # the calibration needs the stresses and free times only
-    s.pop("analysis", None)
-    return s
+        s["run"].pop("trajectory", None)  # the calibration needs the stresses and free times only
+        s.pop("analysis", None)
+        s["name"] = name(base["name"], phi, seed)
+        return s
+    study = {"length": {"t_star": spec["t_star"], "transient": spec["transient"]},
+             "measure": ["order"] if fit.get("order") else []}
+    return study_file.point_scene(base, {"/grains/solid_fraction": phi}, study, seed, name(base["name"], phi, seed))
 
 
 def needs_order(spec, run):

@@ -25,6 +25,11 @@ def _claims():
         return {c["id"]: c for c in yaml.safe_load(f)}
 
 
+def all_claims():
+    """Every claim, in claims.yaml's order."""
+    return list(_claims().values())
+
+
 def claim(claim_id):
     """The claim `claim_id` as claims.yaml states it (KeyError naming it if there is none)."""
     return _claims()[claim_id]

@@ -15,6 +15,8 @@ Every scene keeps the base scene's seed unless the config lists seeds.
 
 import math
 
+from . import study_file
+from .formatting import short
 from .studies import couette_scene, le_scene, theory_scene
 
 
@@ -66,6 +68,15 @@ def reading_scenes(base, spec, seed):
     return out
 
 
+def couette_point(base, phi, spec, seed):
+    """A paper run between its walls at phi: a study-file point (study_file.point_scene) measuring
+    every stage, over the family's length."""
+    length = {k: spec[k] for k in ("t_star", "transient", "collisions") if k in spec}
+    return study_file.point_scene(base, {"/grains/solid_fraction": phi},
+                                  {"length": length, "measure": ["gr", "order", "spectra"]}, seed,
+                                  f"couette-{base['name']}-phi{short(phi)}")
+
+
 def _seeds(spec, base_seed):
     return spec.get("seeds", [base_seed])
 
@@ -86,7 +97,7 @@ def points(spec, bases):
             for phi in th["solid_fraction"]:
                 for seed in _seeds(th, 1):
                     add(theory_scene(e, phi, th, seed))
-    for family, make in (("le", le_scene), ("couette", couette_scene)):
+    for family, make in (("le", le_scene), ("couette", couette_point)):
         fs = spec.get(family)
         if not fs:
             continue
