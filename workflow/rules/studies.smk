@@ -84,5 +84,7 @@ if USER_STUDY:
 else:
 
     rule study:
+        log:
+            f"{RES}/logs/study.log",
         shell:
             "echo 'snakemake study: expected --config study=<name>, a file config/studies/<name>.yaml' >&2; exit 2"
