@@ -75,7 +75,8 @@ def test_the_example_study(ci_run):
     reused = {r["point"]: r["reuses"] for r in rows if r["reuses"]}
     assert reused == {"friction0-s1": "calibration/calib-E-phi0.48-s1",
                       "friction0-s2": "calibration/calib-E-phi0.48-s2"}
-    assert not (d / "friction0-s1").exists() and (d / "friction0-s3" / "run.h5").exists()
+    assert not (d / "friction0-s1" / "run.h5").exists() and (d / "friction0-s1" / "order.h5").exists()
+    assert (d / "friction0-s3" / "run.h5").exists()
     for r in rows:
         if r["reuses"]:
             cal = json.load(open(ci_run.profile_dir / r["reuses"] / "summary.json"))

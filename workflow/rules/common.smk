@@ -280,7 +280,9 @@ def study_point(wc):
 def _study_base_scene(wildcards):
     """The profile's scene a point derives from (theory points derive from none)."""
     if wildcards.study.startswith("studies/"):
-        return [USER_STUDY.base_file]
+        study = STUDY_FILES[wildcards.study.split("/", 1)[1]]
+        run = study.runs[wildcards.point]
+        return [scene_file(wildcards.profile, run) if run else os.path.join(ROOT, study.base)]
     family, rest = wildcards.point.split("-", 1)
     run = rest.split("-", 1)[0]
     return [scene_file(wildcards.profile, run)] if family != "theory" else []
@@ -291,7 +293,7 @@ def _summary_inputs(wc):
     d = f"{RES}/{wc.profile}/{wc.study}/{wc.point}"
     couette = study_point(wc)["geometry"]["kind"] == "couette"
     wants = STUDY_NEEDS_ORDER.get(wc.study, {}).get((wc.profile, wc.point), True)
-    return [f"{d}/run.h5"] + ([f"{d}/order.h5"] if couette and wants else [])
+    return [point_run(wc)] + ([f"{d}/order.h5"] if couette and wants else [])
 
 
 # ---- a study in one file: the functions of rules/studies.smk
@@ -307,59 +309,95 @@ def _profile_bases(profile):
     return bases
 
 
-def _owners(profile):
-    """scene key -> (study, point) of the fidelity and calibration points of a profile, where that
-    point's folder can give every file a study needs (the stages are rules of any study point)."""
-    out = {}
-    for study in ("calibration", "fidelity"):
-        for point, scene in STUDIES.get(study, {}).get(profile, {}).items():
-            out.setdefault(study_file.scene_key(scene), (study, point))
-    return out
+def share_runs():
+    """One run for the points of every study that are the same run (study_file.scene_key: the scene
+    but for its name and analysis settings): the first point, in the order calibration, fidelity,
+    the study files, runs it; the others read its run.h5 and keep their own scene and measurements
+    (RUN_OF_POINT). Returns {(study, profile, point): the <study>/<point> whose run it is}."""
+    owners, shared = {}, {}
+    order = ["calibration", "fidelity"] + [s for s in STUDIES if s not in ("calibration", "fidelity")]
+    for study in order:
+        for profile, points in STUDIES.get(study, {}).items():
+            for point, scene in points.items():
+                key = (profile, study_file.scene_key(scene))
+                if key in owners:
+                    o_study, o_point = owners[key]
+                    RUN_OF_POINT[(study, profile, point)] = f"{RES}/{profile}/{o_study}/{o_point}/run.h5"
+                    shared[(study, profile, point)] = f"{o_study}/{o_point}"
+                else:
+                    owners[key] = (study, point)
+    return shared
 
 
-def load_user_study(study):
-    """config/studies/<study>.yaml (or the study file at the path `study`) as a Study, its points
-    registered in STUDIES, each point's folder its own or that of the fidelity or calibration point
-    that is the same run (USER_STUDY_DIRS)."""
+def load_study_file(study):
+    """config/studies/<study>.yaml (or the study file at the path `study`) as a Study in STUDY_FILES,
+    its points registered in STUDIES, each point's folder its own or that of the fidelity or
+    calibration point that is the same run (study_dirs, once share_runs ran)."""
     path = study if study.endswith((".yaml", ".yml")) else os.path.join(ROOT, "config", "studies", f"{study}.yaml")
     study = study_file.load(os.path.abspath(path), ROOT, _profile_bases)
     name = study.name
-    study.file = path
-    study.base_file = (scene_file(study.profile, study.base) if study.base in RUNS
-                       else os.path.join(ROOT, study.base))
-    owners = _owners(study.profile)
-    own = {}
-    for point, scene in study.points.items():
-        owner = owners.get(study_file.scene_key(scene))
-        if owner:
-            USER_STUDY_DIRS[point] = (f"{RES}/{study.profile}/{owner[0]}/{owner[1]}", f"{owner[0]}/{owner[1]}")
-        else:
-            own[point] = scene
-            USER_STUDY_DIRS[point] = (f"{RES}/{study.profile}/studies/{name}/{point}", None)
-    STUDIES[f"studies/{name}"] = {study.profile: own}
+    study.file = os.path.abspath(path)
+    STUDIES[f"studies/{name}"] = {study.profile: study.points}
+    STUDY_FILES[name] = study
     return study
 
 
-USER_STUDY_DIRS = {}  # point -> (its folder, the study/point it reuses or None)
+def study_dirs(name):
+    """point -> (its folder, the <study>/<point> whose run it is, or None), once share_runs ran."""
+    study = STUDY_FILES[name]
+    return {p: (f"{RES}/{study.profile}/studies/{name}/{p}", SHARED_RUNS.get((f"studies/{name}", study.profile, p)))
+            for p in study.points}
 
 
-def user_study_dir():
-    return f"{RES}/{USER_STUDY.profile}/studies/{USER_STUDY.name}"
+STUDY_FILES = {}  # name -> Study: the study of --config study=NAME and the profile's scan
+RUN_OF_POINT = {}  # (study, profile, point) -> the run.h5 of an earlier point that is the same run
+SHARED_RUNS = {}  # (study, profile, point) -> the <study>/<point> whose run it is (share_runs)
 
 
-def user_study_point_files():
-    return [f"{d}/{stage}.h5" for d, _ in USER_STUDY_DIRS.values() for stage in ["run"] + USER_STUDY.measure]
+def point_run(wc):
+    """A study point's run.h5: its own, or that of the point whose run it is."""
+    return RUN_OF_POINT.get((wc.study, wc.profile, wc.point), f"{RES}/{wc.profile}/{wc.study}/{wc.point}/run.h5")
 
 
-def user_study_manifest():
-    """Each point's folder, values, seed and the run it reuses, for study_table.py."""
-    return {p: {"dir": d, "values": USER_STUDY.values[p], "seed": USER_STUDY.points[p]["seed"], "reuses": r}
-            for p, (d, r) in USER_STUDY_DIRS.items()}
+def study_dir(name):
+    return f"{RES}/{STUDY_FILES[name].profile}/studies/{name}"
 
 
-def user_study_figures():
-    return [f"{user_study_dir()}/figures/{m}.png" for m in USER_STUDY.plot]
+def study_point_files(name):
+    """Every file the study's table reads: each point's run.h5 and the stages its group measures."""
+    study = STUDY_FILES[name]
+    return [f for p, (d, _) in study_dirs(name).items()
+            for f in [_run_h5(name, p)] + [f"{d}/{stage}.h5" for stage in study_file.stages(study, p)]]
 
+
+def _run_h5(name, point):
+    study = STUDY_FILES[name]
+    return RUN_OF_POINT.get((f"studies/{name}", study.profile, point), f"{study_dirs(name)[point][0]}/run.h5")
+
+
+def study_manifest(name):
+    """Each point's folder, run, values, seed and the run it reuses, for study_table.py and scan.py."""
+    study = STUDY_FILES[name]
+    return {p: {"dir": d, "run_h5": _run_h5(name, p), "run": study.runs[p], "values": study.values[p],
+                "seed": study.points[p]["seed"], "reuses": r} for p, (d, r) in study_dirs(name).items()}
+
+
+def study_targets(name):
+    d = study_dir(name)
+    return [f"{d}/summary.csv", f"{d}/study.html"] + [f"{d}/figures/{m}.png" for m in STUDY_FILES[name].plot]
+
+
+def scan_name(profile):
+    """The scan of a profile (issue 35): config/studies/scan-<profile>.yaml, where there is one."""
+    return f"scan-{profile}" if os.path.exists(os.path.join(ROOT, "config", "studies", f"scan-{profile}.yaml")) else None
+
+
+def scan_targets(profile):
+    name = scan_name(profile)
+    if not name or name not in STUDY_FILES:
+        return []
+    return [f"{RES}/{profile}/scan.csv", f"{RES}/{profile}/windows.json",
+            f"{RES}/{profile}/figures/scan_map.png", f"{RES}/{profile}/figures/states.png"]
 
 # ---- the fidelity study: the functions of rules/fidelity.smk
 

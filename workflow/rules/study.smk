@@ -62,7 +62,7 @@ rule study_shear:
 rule study_order:
     input:
         scene=f"{RES}/{{profile}}/{{study}}/{{point}}/scene.json",
-        run=f"{RES}/{{profile}}/{{study}}/{{point}}/run.h5",
+        run=point_run,
     output:
         f"{RES}/{{profile}}/{{study}}/{{point}}/order.h5",
     log:
@@ -76,7 +76,7 @@ rule study_order:
 rule study_gr:
     input:
         scene=f"{RES}/{{profile}}/{{study}}/{{point}}/scene.json",
-        run=f"{RES}/{{profile}}/{{study}}/{{point}}/run.h5",
+        run=point_run,
     output:
         f"{RES}/{{profile}}/{{study}}/{{point}}/gr.h5",
     log:
@@ -90,7 +90,7 @@ rule study_gr:
 rule study_spectra:
     input:
         scene=f"{RES}/{{profile}}/{{study}}/{{point}}/scene.json",
-        run=f"{RES}/{{profile}}/{{study}}/{{point}}/run.h5",
+        run=point_run,
     output:
         f"{RES}/{{profile}}/{{study}}/{{point}}/spectra.h5",
     log:

@@ -20,7 +20,7 @@ import sys
 
 import yaml
 
-from granular_workflow import calibration, claims as cl, fidelity_report, pages, stage_files, tradeoff
+from granular_workflow import calibration, claims as cl, fidelity_report, pages, stage_files, tradeoff_findings
 from granular_workflow.figure_list import FIGURES, GAP_FIGURES
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -184,7 +184,7 @@ def main():
     html = pages.render(pages.Page(
         head, rows, fid, wl_rows(a.root), paper_figures(a.root, a.twin),
         costs(d, a.runs) + (costs(twin, a.runs, " calibrated") if twin else []),
-        tradeoff.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
+        tradeoff_findings.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
         scenes(d, a.runs) + (scenes(twin, a.runs, " calibrated") if twin else []),
         provenance(d, a.runs, a.scenes) + (provenance(twin, a.runs, None) if twin else []),
         cal, wl_rows(a.twin) if twin else None,

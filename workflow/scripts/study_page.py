@@ -30,11 +30,12 @@ def _number(x):
 
 def table(spec, rows):
     """One row a point: its varied values, then each plotted measure as mean (min to max) over seeds."""
-    keys = [study_file.key_name(k) for k in spec["vary"]]
+    keys = [study_file.key_name(k) for k in study_file.all_vary(spec)]
     measures = spec.get("plot", study_file.DEFAULT_PLOT)
     by_point = defaultdict(list)
     for r in rows:
         by_point[r["point"].rsplit("-s", 1)[0]].append(r)
+    keys = (["run"] if rows and rows[0].get("run") and "groups" in spec else []) + keys
     out = []
     for point, rs in by_point.items():
         cells = [rs[0][k] for k in keys]
@@ -64,11 +65,13 @@ def main():
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=True,
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
     env.filters["spell"] = lambda v: "null" if v is None else fmt(v) if isinstance(v, (int, float)) else v
+    runs = ", ".join(r for g in spec.get("groups", []) for r in g["runs"])
     study = {"name": os.path.splitext(os.path.basename(a.study))[0], "path": os.path.relpath(a.study),
-             "question": spec["question"], "profile": spec["profile"], "base": spec.get("base", spec.get("scene")),
-             "base_is_run": "base" in spec, "t_star": spec["length"]["t_star"],
-             "transient": spec["length"]["transient"], "seeds": spec["seeds"], "set": spec.get("set", {}),
-             "vary": spec["vary"], "combine": spec.get("combine", "cross")}
+             "question": spec["question"], "profile": spec["profile"],
+             "base": spec.get("base", spec.get("scene", runs)),
+             "base_is_run": "base" in spec or "groups" in spec, "length": spec["length"], "seeds": spec["seeds"],
+             "set": spec.get("set", {}),
+             "vary": study_file.all_vary(spec), "combine": spec.get("combine", "cross")}
     html = env.get_template("study.html.j2").render(
         study=study, css=pages.CSS, figures=figures, table=table(spec, rows),
         points=sorted({r["point"] for r in rows}), reused=sorted({r["reuses"] for r in rows if r["reuses"]}))

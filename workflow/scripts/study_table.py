@@ -4,12 +4,13 @@ seed (docs/WORKFLOW.md, "A study in one file").
 
     study_table.py --study config/studies/NAME.yaml --points JSON --out summary.csv
 
-JSON: {point: {"dir", "values", "seed", "reuses"}} (the rules write it). Columns: the point, its seed,
+JSON: {point: {"dir", "run_h5", "run", "values", "seed", "reuses"}} (the rules write it). Columns: the point, its seed,
 each varied key (its last part: friction), the run it reuses (a calibration or fidelity point, or
 empty); every number of the point's summary (granular_workflow.studies.summary: P_star, mu, I,
 phi_bulk, crystalline_fraction, the wall slip, ...; an error beside each mean as <name>_error); the
 skewness of P* over the summary's window; and the measure of each claim of claims.yaml about the base
-run that one run can give, as claim.<id> (empty where its stage was not measured).
+run that one run can give, as claim.<id> (empty where its stage was not measured). A study of groups
+has a column `run`.
 """
 
 import argparse
@@ -28,10 +29,15 @@ CROSS_RUN = {"drop_ratio_D_C", "g_ratio_2.8", "g_ratio_3.5", "fluct_ratio_G_E"} 
 
 
 class PointData(claims.Data):
-    """One point's folder as every run's data: a claim's measure reads the point's own files."""
+    """One point's files as every run's data: a claim's measure reads the point's own (its run.h5 may
+    be another study's, the same run)."""
+
+    def __init__(self, folder, run_h5):
+        super().__init__(folder)
+        self.run_h5 = run_h5
 
     def path(self, run, stage):
-        return os.path.join(self.root, f"{stage}.h5")
+        return self.run_h5 if stage == "run" else os.path.join(self.root, f"{stage}.h5")
 
 
 def flat(summary):
@@ -62,14 +68,14 @@ def skewness(run_path, window):
 
 
 def row(point, info, keys, base_claims):
-    d = info["dir"]
+    d, run_h5 = info["dir"], info["run_h5"]
     order = os.path.join(d, "order.h5")
-    s = studies.summary(os.path.join(d, "run.h5"), order if os.path.exists(order) else None)
-    r = {"point": point, "seed": info["seed"], **{study_file.key_name(k): info["values"][k] for k in keys},
-         "reuses": info["reuses"] or ""}
+    s = studies.summary(run_h5, order if os.path.exists(order) else None)
+    r = {"point": point, "run": info["run"] or "", "seed": info["seed"],
+         **{study_file.key_name(k): info["values"].get(k) for k in keys}, "reuses": info["reuses"] or ""}
     r.update(flat(studies.finite(s)))
-    r["skewness"], r["skewness_error"] = skewness(os.path.join(d, "run.h5"), s["window"])
-    data = PointData(d)
+    r["skewness"], r["skewness_error"] = skewness(run_h5, s["window"])
+    data = PointData(d, run_h5)
     for c in base_claims:
         extra = {"band": c["band"]} if "band" in c else {}
         try:
@@ -94,10 +100,9 @@ def main():
     points = json.loads(a.points)
     with open(a.study) as f:
         spec = yaml.safe_load(f)  # checked when the workflow was parsed
-    keys = list(spec["vary"])
-    base = spec.get("base")
-    base_claims = [c for c in claims.all_claims() if c["run"] == base and c["measure"] not in CROSS_RUN]
-    rows = [row(p, info, keys, base_claims) for p, info in points.items()]
+    keys = list(study_file.all_vary(spec))
+    one_run = [c for c in claims.all_claims() if c["measure"] not in CROSS_RUN]
+    rows = [row(p, info, keys, [c for c in one_run if c["run"] == info["run"]]) for p, info in points.items()]
     columns = []
     for r in rows:
         columns += [k for k in r if k not in columns]

@@ -13,7 +13,7 @@ import sys
 import matplotlib.ticker as ticker
 import numpy as np
 
-from granular_workflow import figure_style, tradeoff
+from granular_workflow import figure_style, tradeoff_findings
 
 plt = figure_style.plt
 
@@ -54,7 +54,7 @@ def pareto(cost, err):
 
 def plot(axs, d, ref, run):
     """The six panels (PANELS) on a 2 x 3 array of Axes, from one run's points `d` and reference `ref`
-    (tradeoff.read)."""
+    (tradeoff_findings.read)."""
     fig = axs.flat[0].figure
     axis = np.array([x.decode() if isinstance(x, bytes) else x for x in d["axis"]])
     cost = d["cpu"]
@@ -106,7 +106,7 @@ def main():
     ap.add_argument("--png", required=True)
     ap.add_argument("--pdf", required=True)
     a = ap.parse_args()
-    data = tradeoff.read(a.inp)
+    data = tradeoff_findings.read(a.inp)
     if a.run not in data:
         print(f"tradeoff_figure: {a.inp}: no run '{a.run}'", file=sys.stderr)
         sys.exit(2)

@@ -11,7 +11,7 @@ import os
 import sys
 
 from granular_workflow.pages import tradeoff_page
-from granular_workflow.tradeoff import study
+from granular_workflow.tradeoff_findings import study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))

@@ -17,5 +17,6 @@
   fidelity        the fidelity study's points
   fidelity_report the fidelity study's findings, for the pages
   calibration     the calibration's points and the fit of each run's solid fraction
-  tradeoff        the speed-against-accuracy sweep: its points, scenes and findings
+  tradeoff        the speed-against-accuracy sweep: its points and scenes
+  tradeoff_findings what the sweep found (tradeoff.h5), for its page
 """

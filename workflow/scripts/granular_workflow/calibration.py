@@ -9,7 +9,6 @@ run fitted `length: own` (run A, whose paper number belongs to its first 5e7 col
 its own end and averages over the whole run.
 """
 
-import copy
 import math
 from collections import defaultdict
 
@@ -38,17 +37,9 @@ def scene(base, phi, spec, fit, seed):
     """A point of the scan: a study-file point (study_file.point_scene) of the run at phi, over the
     calibration's length, measuring the crystal where the run's fit checks it; a run fitted
     `length: own` keeps its own run and averages from its start."""
-    if fit.get("length") == "own":
-        s = copy.deepcopy(base)
-        s["grains"]["solid_fraction"] = phi
-        s["seed"] = seed
-        s["run"].pop("free_times", None)  # free times from the start, as the run's own
-        s["run"].pop("trajectory", None)  # the calibration needs the stresses and free times only
-        s.pop("analysis", None)
-        s["name"] = name(base["name"], phi, seed)
-        return s
-    study = {"length": {"t_star": spec["t_star"], "transient": spec["transient"]},
-             "measure": ["order"] if fit.get("order") else []}
+    own = fit.get("length") == "own"
+    study = {"length": "own" if own else {"t_star": spec["t_star"], "transient": spec["transient"]},
+             "measure": ["order"] if fit.get("order") and not own else []}
     return study_file.point_scene(base, {"/grains/solid_fraction": phi}, study, seed, name(base["name"], phi, seed))
 
 

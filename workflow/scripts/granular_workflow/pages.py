@@ -205,7 +205,7 @@ class Page:
     wl: list = None  # the W_l table's CSV rows (header first); None: no table
     figures: list = field(default_factory=list)
     costs: list = field(default_factory=list)
-    tradeoff: "Tradeoff" = None  # tradeoff.study
+    tradeoff: "Tradeoff" = None  # tradeoff_findings.study
     scenes: list = field(default_factory=list)  # (run, scene dict)
     provenance: list = field(default_factory=list)
     calibrated: Calibrated = None
@@ -421,7 +421,7 @@ def knobs(p, i):
 
 
 def _mean_p_table(d):
-    """The cheapest point of the sweep that gets the mean P* within X % (tradeoff.cheapest)."""
+    """The cheapest point of the sweep that gets the mean P* within X % (tradeoff_findings.cheapest)."""
     p, ref, c = d["points"], d["reference"], d["cheapest"]
     floor = c["floor"]
     rows = []
@@ -501,7 +501,7 @@ def _finite_size(run, fs):
 
 
 def _ci(runs, profile):
-    """What each ci run misses by, where the sweep has it as a point (tradeoff.ci_index)."""
+    """What each ci run misses by, where the sweep has it as a point (tradeoff_findings.ci_index)."""
     out = []
     for run, d in runs.items():
         p, i = d["points"], d["ci"]
@@ -543,12 +543,12 @@ TRADEOFF_INTRO = ("<p>Each point of the sweep (<code>config/config.yaml: tradeof
 @dataclass
 class Tradeoff:
     profile: str
-    runs: dict  # run -> tradeoff.read's record with its "cheapest", "ci" and "with_low_slope"
+    runs: dict  # run -> tradeoff_findings.read's record with its "cheapest", "ci" and "with_low_slope"
     figures: list
 
 
 def tradeoff_html(t):
-    """The speed-against-accuracy section (tradeoff.study)."""
+    """The speed-against-accuracy section (tradeoff_findings.study)."""
     parts = ["<h2 id=\"tradeoff\">Speed against accuracy</h2>", TRADEOFF_INTRO.format(profile=esc(t.profile)),
              CI_TEXT, _ci(t.runs, t.profile)]
     for run, d in t.runs.items():

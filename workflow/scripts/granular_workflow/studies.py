@@ -105,6 +105,12 @@ def _start(f, sc):
     return transient if reached >= 1.5 * transient else 0.5 * reached
 
 
+def summary_window(f, sc):
+    """[start, end] (t*) of a point's averages: from after its transient (or its second half) to where
+    it reached."""
+    return [_start(f, sc), _reached(f, sc)]
+
+
 def _reached(f, sc):
     """t* the run reached (a collision budget may end it early)."""
     return float(stage_files.collisions(f)["end_time_seconds"]) / stage_files.seconds_per_time_unit(sc)

@@ -40,6 +40,7 @@ class Study:
     values: dict  # point name -> {pointer: value}
     seeds: list
     points: dict  # point name -> scene
+    runs: dict = field(default_factory=dict)  # point name -> the paper run it starts from (None: a scene file)
     measure: list = field(default_factory=list)
     plot: list = field(default_factory=list)
     spec: dict = field(default_factory=dict)  # the file as read
@@ -79,13 +80,12 @@ def _spell(v):
 
 def _point_names(keys, combos, zipped):
     """A name for each combination: the values of the keys that move (zipped: of the first that moves,
-    if it alone tells the points apart), p1, p2, ... where the values do not spell a name."""
-    moving = [k for k in keys if len({json.dumps(c[k]) for c in combos}) > 1]
+    if it alone tells the points apart; a single combination: of every key), p1, p2, ... where the
+    values do not spell a name."""
+    moving = [k for k in keys if len({json.dumps(c[k]) for c in combos}) > 1] if len(combos) > 1 else list(keys)
     if zipped and moving and len({json.dumps(c[moving[0]]) for c in combos}) == len(combos):
         moving = moving[:1]
     names = ["-".join(f"{key_name(k)}{_spell(c[k])}" for k in moving) for c in combos]
-    if len(combos) == 1:
-        return [""]
     if len(set(names)) != len(names) or not all(re.fullmatch(r"[A-Za-z0-9_.+-]+", n) for n in names):
         names = [f"p{i + 1}" for i in range(len(combos))]
     return names
@@ -93,28 +93,29 @@ def _point_names(keys, combos, zipped):
 
 def point_scene(base, values, spec, seed, name):
     """The base with the point's values, run over the study's length as every study's points are
-    (studies.couette_scene): the same state, length and seed as a calibration point give the same
-    scene but for its name, so one run stands for both."""
+    (studies.couette_scene), or over its own (length "own"): the same state, length and seed as a
+    calibration point give the same scene but for its name, so one run stands for both."""
     edited = copy.deepcopy(base)
     for k, v in list(spec.get("set", {}).items()) + list(values.items()):
         _set(edited, k, v, k)
-    s = couette_scene(edited, edited["grains"]["solid_fraction"], spec["length"], seed)
     measure = set(spec.get("measure", DEFAULT_MEASURE))
+    if spec["length"] == "own":  # the run's own end and sampling, averaged from its start
+        s = edited
+        s["seed"] = seed
+        s["run"].pop("free_times", None)
+        s["run"].pop("trajectory", None)
+        if not {"gr", "spectra"} & measure:
+            s.pop("analysis", None)
+        s["name"] = name
+        return s
+    s = couette_scene(edited, edited["grains"]["solid_fraction"], spec["length"], seed)
     if not {"gr", "spectra"} & measure:
         s.pop("analysis", None)  # the analysis settings only the gr and spectra stages read
-    if "order" not in measure:
-        s["run"]["snapshots"] = {}  # the final snapshot is for measure-order
     s["name"] = name
     return s
 
 
-def load(path, root, bases, name=None):
-    """The study of `path`; bases(profile): {run: scene} of a profile, None where there is no such profile."""
-    inside = os.path.abspath(path).startswith(os.path.abspath(root) + os.sep)
-    where = os.path.relpath(path, root) if inside else path
-    name = name or os.path.splitext(os.path.basename(path))[0]
-    if not re.fullmatch(r"[A-Za-z0-9_-]+", name):
-        raise StudyError(f"{where}: the file's name '{name}' names the study: expected letters, digits, _ and -")
+def _read(path, root, where):
     try:
         with open(path) as f:
             spec = yaml.safe_load(f)
@@ -129,42 +130,95 @@ def load(path, root, bases, name=None):
     error = scene_schema.first_error(spec, schema)
     if error:
         raise StudyError(f"{where}: {error[0]}: {error[1]} (config/study.schema.json)")
-    if ("base" in spec) == ("scene" in spec):
-        raise StudyError(f"{where}: expected exactly one of base (a run of the profile) and scene (a scene file)")
-    profile_bases = bases(spec["profile"])
-    if profile_bases is None:
-        raise StudyError(f"{where}: /profile: '{spec['profile']}' is not a profile of config/config.yaml")
-    if "base" in spec:
-        if spec["base"] not in profile_bases:
-            raise StudyError(f"{where}: /base: the profile '{spec['profile']}' has no scene of run {spec['base']}")
-        base, base_name = profile_bases[spec["base"]], spec["base"]
-    else:
-        scene_path = os.path.join(root, spec["scene"])
+    if sum(k in spec for k in ("base", "scene", "groups")) != 1:
+        raise StudyError(f"{where}: expected exactly one of base (a run of the profile), scene (a scene file) "
+                         f"and groups (runs, each group with its own vary)")
+    if ("groups" in spec) == ("vary" in spec):
+        raise StudyError(f"{where}: /vary: expected vary at the top with base or scene, or in each of groups")
+    return spec
+
+
+def _groups(spec, profile_bases, root, where):
+    """[(run or None, base scene, vary, group spec, where)] of the study's bases."""
+    if "groups" not in spec:
+        if "base" in spec:
+            if spec["base"] not in profile_bases:
+                raise StudyError(f"{where}: /base: the profile '{spec['profile']}' has no scene of run {spec['base']}")
+            return [(None, profile_bases[spec["base"]], spec["vary"], spec, f"{where}: /vary")]
         try:
-            with open(scene_path) as f:
+            with open(os.path.join(root, spec["scene"])) as f:
                 base = json.load(f)
         except (OSError, json.JSONDecodeError) as e:
             raise StudyError(f"{where}: /scene: cannot read '{spec['scene']}' as a scene ({e})")
-        base_name = spec["scene"]
-    keys, combos = _combinations(spec, f"{where}: /vary")
+        return [(None, base, spec["vary"], spec, f"{where}: /vary")]
+    out = []
+    for i, g in enumerate(spec["groups"]):
+        group = {**spec, **{k: g[k] for k in ("vary", "length", "measure", "combine") if k in g}}
+        for run in g["runs"]:
+            if run not in profile_bases:
+                raise StudyError(f"{where}: /groups/{i}/runs: the profile '{spec['profile']}' has no scene "
+                                 f"of run {run}")
+            out.append((run, profile_bases[run], g["vary"], group, f"{where}: /groups/{i}/vary"))
+    return out
+
+
+def load(path, root, bases, name=None):
+    """The study of `path`; bases(profile): {run: scene} of a profile, None where there is no such profile."""
+    inside = os.path.abspath(path).startswith(os.path.abspath(root) + os.sep)
+    where = os.path.relpath(path, root) if inside else path
+    name = name or os.path.splitext(os.path.basename(path))[0]
+    if not re.fullmatch(r"[A-Za-z0-9_-]+", name):
+        raise StudyError(f"{where}: the file's name '{name}' names the study: expected letters, digits, _ and -")
+    spec = _read(path, root, where)
+    profile_bases = bases(spec["profile"])
+    if profile_bases is None:
+        raise StudyError(f"{where}: /profile: '{spec['profile']}' is not a profile of config/config.yaml")
     with open(os.path.join(root, "config", "scene.schema.json")) as f:
         scene_schema_doc = json.load(f)
-    points, values = {}, {}
-    for combo, combo_name in zip(combos, _point_names(keys, combos, spec.get("combine") == "zip")):
-        for seed in spec["seeds"]:
-            point = f"{combo_name}-s{seed}" if combo_name else f"s{seed}"
-            try:
-                scene = point_scene(base, combo, spec, seed, f"{name}-{point}")
-            except StudyError as e:
-                raise StudyError(f"{where}: /vary{e}")
-            error = scene_schema.first_error(scene, scene_schema_doc)
-            if error:
-                raise StudyError(f"{where}: /vary: point {point} makes a scene that breaks config/scene.schema.json "
-                                 f"at {error[0]}: {error[1]}")
-            points[point], values[point] = scene, combo
-    return Study(name=name, path=where, question=spec["question"], profile=spec["profile"], base=base_name,
-                 keys=keys, values=values, seeds=spec["seeds"], points=points,
-                 measure=spec.get("measure", DEFAULT_MEASURE), plot=spec.get("plot", DEFAULT_PLOT), spec=spec)
+    points, values, runs, keys = {}, {}, {}, []
+    for run, base, vary, group, at in _groups(spec, profile_bases, root, where):
+        group_keys, combos = _combinations({**group, "vary": vary}, at)
+        keys += [k for k in group_keys if k not in keys]
+        for combo, combo_name in zip(combos, _point_names(group_keys, combos, group.get("combine") == "zip")):
+            for seed in spec["seeds"]:
+                point = "-".join(p for p in (run, combo_name, f"s{seed}") if p)
+                try:
+                    scene = point_scene(base, combo, group, seed, f"{name}-{point}")
+                except StudyError as e:
+                    raise StudyError(f"{at}{e}")
+                if isinstance(group["length"], dict) and "collisions" in group["length"] and "spectra" in scene.get(
+                        "analysis", {}):
+                    # A budget may end the run before its transient does, its length unknown until it
+                    # ran: its spectra over the whole run, in segments that fit a short one.
+                    scene["analysis"]["spectra"].update(window=None, welch_segments=2,
+                                                        stft_segment=10 * scene["run"]["sample"]["t_star"])
+                error = scene_schema.first_error(scene, scene_schema_doc)
+                if error:
+                    raise StudyError(f"{at}: point {point} makes a scene that breaks config/scene.schema.json "
+                                     f"at {error[0]}: {error[1]}")
+                if point in points:
+                    raise StudyError(f"{at}: two points named {point}")
+                points[point], values[point], runs[point] = scene, combo, run or spec.get("base")
+    return Study(name=name, path=where, question=spec["question"], profile=spec["profile"],
+                 base=spec.get("base", spec.get("scene", "")), keys=keys, values=values, seeds=spec["seeds"],
+                 points=points, runs=runs, measure=spec.get("measure", DEFAULT_MEASURE),
+                 plot=spec.get("plot", DEFAULT_PLOT), spec=spec)
+
+
+def all_vary(spec):
+    """Every varied pointer and its values, of the study or of all its groups (a group's last)."""
+    out = dict(spec.get("vary", {}))
+    for g in spec.get("groups", []):
+        out.update(g["vary"])
+    return out
+
+
+def stages(study, point):
+    """The measure stages a point runs beyond shear (its group's `measure`, else the study's)."""
+    for g in study.spec.get("groups", []):
+        if study.runs[point] in g["runs"] and "measure" in g:
+            return g["measure"]
+    return study.measure
 
 
 def _without_nulls(x):
@@ -174,6 +228,8 @@ def _without_nulls(x):
 
 
 def scene_key(scene):
-    """What makes two runs the same run: the scene but for its name, a null key the same as an absent
-    one (null is the default of every key of config/scene.schema.json that allows it)."""
-    return json.dumps(_without_nulls({k: v for k, v in scene.items() if k != "name"}), sort_keys=True)
+    """What makes two runs the same run: the scene but for its name and its analysis settings (which
+    only the measure stages read), a null key the same as an absent one (null is the default of every
+    key of config/scene.schema.json that allows it)."""
+    return json.dumps(_without_nulls({k: v for k, v in scene.items() if k not in ("name", "analysis")}),
+                      sort_keys=True)

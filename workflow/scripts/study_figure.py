@@ -1,15 +1,14 @@
 #!/usr/bin/env python3
-"""A study's figures: each plotted measure (the study file's `plot`, a column of summary.csv) against
+"""A study's figure of one measure (a column of summary.csv, one of the study file's `plot`) against
 each varied key that moves, one panel a key: every seed a dot, their mean a line, the bar their
-spread (min to max). Where other keys move too (combine: cross), one line per combination of them.
+spread (min to max). Where other keys move too (combine: cross), one line per combination of them;
+in a study of groups, one line per run.
 
-    study_figures.py --study config/studies/NAME.yaml --in summary.csv --figures DIR   # DIR/<measure>.png
+    study_figure.py --study config/studies/NAME.yaml --in summary.csv --measure P_star --png OUT.png
 """
 
 import argparse
 import csv
-import json
-import os
 from collections import defaultdict
 
 import yaml
@@ -27,7 +26,7 @@ def _number(x):
 
 
 def moving_keys(spec, rows):
-    names = [study_file.key_name(k) for k in spec["vary"]]
+    names = [study_file.key_name(k) for k in study_file.all_vary(spec)]
     moving = [k for k in names if len({r[k] for r in rows}) > 1]
     if spec.get("combine") == "zip":
         return moving[:1]
@@ -66,24 +65,23 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--study", required=True)
     ap.add_argument("--in", dest="inp", required=True)
-    ap.add_argument("--figures", required=True)
+    ap.add_argument("--measure", required=True)
+    ap.add_argument("--png", required=True)
     a = ap.parse_args()
     with open(a.study) as f:
         spec = yaml.safe_load(f)
     with open(a.inp) as f:
         rows = list(csv.DictReader(f))
-    keys = moving_keys(spec, rows) or [study_file.key_name(next(iter(spec["vary"])))]
-    os.makedirs(a.figures, exist_ok=True)
-    for measure in spec.get("plot", study_file.DEFAULT_PLOT):
-        fig, axes = plt.subplots(1, len(keys), figsize=(figure_style.WIDTH * (0.75 + 0.55 * (len(keys) - 1)),
-                                                        figure_style.HEIGHT * 0.8), squeeze=False)
-        for ax, key in zip(axes[0], keys):
-            panel(ax, rows, key, [k for k in keys if k != key], measure)
-        if measure not in rows[0]:
-            axes[0][0].text(0.5, 0.5, f"{measure}: not in summary.csv", transform=axes[0][0].transAxes, ha="center")
-        fig.suptitle(f"{measure}, {len({r['seed'] for r in rows})} seeds (dots), their mean and spread", fontsize=9)
-        figure_style.save(fig, [os.path.join(a.figures, f"{measure}.png")])
-    print(json.dumps({"figures": spec.get("plot", study_file.DEFAULT_PLOT), "keys": keys}))
+    keys = moving_keys(spec, rows) or [study_file.key_name(next(iter(study_file.all_vary(spec))))]
+    others = ["run"] if "groups" in spec else []
+    fig, axes = plt.subplots(1, len(keys), figsize=(figure_style.WIDTH * (0.75 + 0.55 * (len(keys) - 1)),
+                                                    figure_style.HEIGHT * 0.8), squeeze=False)
+    for ax, key in zip(axes[0], keys):
+        panel(ax, rows, key, others + [k for k in keys if k != key], a.measure)
+    if a.measure not in rows[0]:
+        axes[0][0].text(0.5, 0.5, f"{a.measure}: not in summary.csv", transform=axes[0][0].transAxes, ha="center")
+    fig.suptitle(f"{a.measure}, {len({r['seed'] for r in rows})} seeds (dots), their mean and spread", fontsize=9)
+    figure_style.save(fig, [a.png])
 
 
 if __name__ == "__main__":
