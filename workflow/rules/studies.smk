@@ -102,7 +102,7 @@ rule study_page:
         f"{RES}/{{profile}}/studies/{{name}}/logs/page.log",
     shell:
         f"{PY} {{input.script}} --study {{input.study}} --in {{input.table}} "
-        "--figures {RES}/{wildcards.profile}/studies/{wildcards.name}/figures --out {output} > {log} 2>&1"
+        f"--figures {RES}/{{wildcards.profile}}/studies/{{wildcards.name}}/figures --out {{output}} > {{log}} 2>&1"
 
 
 rule scan:
