@@ -1,7 +1,8 @@
 """The movie of a run (workflow/scripts/movie.py, rule movie): one frame a distinct snapshot, H.264
 that ffprobe reads back, its poster the first frame, the same bytes twice; a run with fewer than 2
 snapshots or an order.h5 of another run gets one line, exit 2 and no file. The report's movie
-(pages.py): embedded while small, linked beside the page when large, the twin's beside it. The ci run
+(workflow/report/_parts.html, its macro movie): embedded while small, linked beside the page when
+large, the twin's beside it. The ci run
 E's movie itself, made by the workflow for the report, and what it costs (printed).
 """
 
@@ -15,7 +16,8 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from granular_workflow import pages
+from granular_workflow import templates
+from granular_workflow.figure_list import Movie
 
 SCRIPTS = os.path.join(ROOT, "workflow", "scripts")
 
@@ -106,24 +108,28 @@ def _movie(tmp_path, twin=False):
         (d / "movie.mp4").write_bytes(b"\0" * 100)
         (d / "movie-poster.png").write_bytes(b"png")
         files.append((str(d / "movie.mp4"), str(d / "movie-poster.png"), f"../{folder}/E/movie.mp4"))
-    m = pages.Movie("E", "caption", *files[0])
+    m = Movie("E", "caption", *files[0])
     if twin:
         m.twin_path, m.twin_poster, m.twin_href = files[1]
     return m
 
 
+def movie_html(m):
+    return str(templates.macro("movie")(m))
+
+
 def test_the_report_embeds_a_small_movie_and_links_a_large_one(tmp_path, monkeypatch):
-    shown = pages.movie_html(_movie(tmp_path))
+    shown = movie_html(_movie(tmp_path))
     assert shown.count("<video") == 1 and 'src="data:video/mp4;base64,' in shown
     assert 'poster="data:image/png;base64,' in shown
-    monkeypatch.setattr(pages, "EMBED_VIDEO_BYTES", 99)
-    assert 'src="../ci/E/movie.mp4"' in pages.movie_html(_movie(tmp_path / "large"))
+    monkeypatch.setattr(templates, "EMBED_VIDEO_BYTES", 99)
+    assert 'src="../ci/E/movie.mp4"' in movie_html(_movie(tmp_path / "large"))
 
 
 def test_the_twins_movie_stands_beside_it(tmp_path):
-    shown = pages.movie_html(_movie(tmp_path, twin=True))
+    shown = movie_html(_movie(tmp_path, twin=True))
     assert shown.count("<video") == 2 and "calibrated" in shown and 'class="pair"' in shown
-    assert pages.movie_html(pages.Movie("E", "c", str(tmp_path / "none.mp4"), "", "")) == ""
+    assert movie_html(Movie("E", "c", str(tmp_path / "none.mp4"), "", "")) == ""
 
 
 def test_the_ci_movie_of_run_e(ci_run):

@@ -1,6 +1,7 @@
 # Shared helpers: configuration checks, paths, which run feeds which figure.
 
 import ast
+import glob
 import json
 import shlex
 
@@ -17,9 +18,14 @@ STUDIES = {}  # study -> profile -> point -> scene (study.smk)
 
 
 # A rule's code: every module of the package its script imports, directly or through another
-# module, and the data those modules read. Found from the imports themselves, so a rule's inputs
-# cannot drift from its code: a changed module reruns exactly the jobs whose scripts use it.
-MODULE_DATA = {"claims": [os.path.join(ROOT, "workflow", "claims.yaml")]}
+# module, and the data those modules read (claims.yaml; every file of workflow/report/, the
+# templates and stylesheet that `templates` renders). Found from the imports themselves and the
+# folder's listing, so a rule's inputs cannot drift from its code: a changed module or template
+# reruns exactly the jobs whose scripts use it.
+MODULE_DATA = {
+    "claims": [os.path.join(ROOT, "workflow", "claims.yaml")],
+    "templates": sorted(glob.glob(os.path.join(ROOT, "workflow", "report", "*"))),
+}
 
 
 def _package_imports(path):

@@ -5,7 +5,8 @@ the cost of each run (benchmark files), the scene parameters and the provenance 
 
     report.py --profile ci --root results/ci --runs A B C D E F G --claims workflow/claims.yaml --out report.html
 
-This file gathers the data; granular_workflow's claims measures and judges, its pages renders.
+This file gathers the data; granular_workflow's claims measures and judges, the templates
+(workflow/report/report.html and calibrated.md, granular_workflow.templates) render it.
 """
 
 import argparse
@@ -17,14 +18,81 @@ import json
 import os
 import platform
 import sys
+from dataclasses import dataclass, field
 
 import yaml
 
-from granular_workflow import calibration, claims as cl, fidelity_report, pages, stage_files, tradeoff
-from granular_workflow.figure_list import FIGURES, GAP_FIGURES
+from granular_workflow import calibration, claims as cl, fidelity_report, stage_files, templates, tradeoff
+from granular_workflow.figure_list import FIGURES, GAP_FIGURES, Figure, Movie
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 NAN = float("nan")
+
+
+@dataclass
+class Head:
+    profile: str
+    generated: str  # ISO time
+    host: str
+    runs: list
+    description: str = ""  # the profile's, from config.yaml
+    why: tuple = None  # the fidelity study's two sentences, for the top
+
+
+@dataclass
+class Fidelity:
+    sentences: tuple
+    figures: list
+    tables: list  # (title, head, rows)
+
+
+@dataclass
+class Cost:
+    run: str
+    stage: str
+    wall: float
+    cpu: float
+    rss: float
+    collisions: int = None  # the shear stage's
+    rate: float = None  # collisions per CPU second
+
+
+@dataclass
+class Provenance:
+    file: str
+    stage: str
+    version: str = ""
+    input_sha256: str = ""
+    sha256: str = ""
+
+
+@dataclass
+class Page:
+    """What report.html shows (workflow/report/report.html names these fields)."""
+    head: Head
+    claims: list = field(default_factory=list)  # claims.across_seeds rows
+    fidelity: Fidelity = None
+    wl: list = None  # the W_l table's CSV rows (header first); None: no table
+    figures: list = field(default_factory=list)
+    costs: list = field(default_factory=list)
+    tradeoff: tradeoff.Tradeoff = None  # tradeoff.study
+    scenes: list = field(default_factory=list)  # (run, scene dict)
+    provenance: list = field(default_factory=list)
+    calibrated: cl.Calibrated = None
+    wl_twin: list = None  # the twin's W_l table
+    movie: Movie = None  # run E's, after Fig 9
+
+    @property
+    def verdicts(self):
+        return cl.counts(self.claims)
+
+    @property
+    def phenomena(self):
+        return cl.phenomena(self.claims, self.calibrated)
+
+    @property
+    def wall_total(self):
+        return sum(c.wall for c in self.costs)
 
 
 def caption(fig):
@@ -41,8 +109,8 @@ def paper_figures(root, twin=None):
     """Every figure, the gap's after the paper's they follow (GAP_FIGURES); with a twin, each beside
     the twin's (its path in Figure.twin_path) where GAP_FIGURES does not say otherwise."""
     def one(fig, paired=True):
-        return pages.Figure(fig, caption(fig), os.path.join(root, "figures", f"{fig}.png"),
-                            os.path.join(twin, "figures", f"{fig}.png") if twin and paired else None)
+        return Figure(fig, caption(fig), os.path.join(root, "figures", f"{fig}.png"),
+                      os.path.join(twin, "figures", f"{fig}.png") if twin and paired else None)
 
     out = []
     for fig in FIGURES:
@@ -58,7 +126,7 @@ def movie(run, root, twin, page_dir):
         return path, os.path.join(folder, run, "movie-poster.png"), os.path.relpath(path, page_dir)
 
     doc = ast.get_docstring(ast.parse(open(os.path.join(HERE, "movie.py")).read()))
-    m = pages.Movie(run, doc.split("\n\n")[0], *files(root))
+    m = Movie(run, doc.split("\n\n")[0], *files(root))
     if twin and os.path.exists(files(twin)[0]):
         m.twin_path, m.twin_poster, m.twin_href = files(twin)
     return m
@@ -76,7 +144,7 @@ def calibrated(a, claims):
         return None
     with open(a.calibration) as f:
         cal = json.load(f)
-    return pages.Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
+    return cl.Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
 
 
 def wl_rows(root):
@@ -103,8 +171,7 @@ def costs(d, runs, label=""):
             if b is None:
                 continue
             cpu = float(b.get("cpu_time", "nan") or "nan")
-            c = pages.Cost(run + label, stage, float(b.get("s", "nan")), cpu,
-                           float(b.get("max_rss", "nan") or "nan"))
+            c = Cost(run + label, stage, float(b.get("s", "nan")), cpu, float(b.get("max_rss", "nan") or "nan"))
             if stage == "shear" and d.get(run, "run") is not None:
                 c.collisions = int(stage_files.collisions(d.get(run, "run"))["total"])
                 cs = float(stage_files.parameters(d.get(run, "run")).get("cpu_seconds", cpu))
@@ -130,22 +197,21 @@ def provenance(d, runs, scene_dir):
     for run in runs:
         sp = os.path.join(scene_dir, f"{run}.json") if scene_dir else None
         if sp and os.path.exists(sp):
-            out.append(pages.Provenance(sp, "scene", sha256=sha256(sp)))
+            out.append(Provenance(sp, "scene", sha256=sha256(sp)))
         for stage in ("init", "run", "gr", "order", "spectra"):
             p = d.path(run, stage)
             if not os.path.exists(p):
                 continue
             pa = stage_files.parameters(d.get(run, stage))
-            out.append(pages.Provenance(os.path.relpath(p, os.path.dirname(d.root)), str(pa.get("stage")),
-                                        str(pa.get("version")), str(pa.get("input_sha256", "")), sha256(p)))
+            out.append(Provenance(os.path.relpath(p, os.path.dirname(d.root)), str(pa.get("stage")),
+                                  str(pa.get("version")), str(pa.get("input_sha256", "")), sha256(p)))
     return out
 
 
 def fidelity(folder, figdir):
     data = fidelity_report.load(os.path.join(folder, "fidelity.json"))
-    figs = [pages.Figure(name, text, os.path.join(figdir, f"{name}.png"))
-            for name, text in fidelity_report.CAPTIONS.items()]
-    return pages.Fidelity(fidelity_report.sentences(data), figs, fidelity_report.tables(data))
+    figs = [Figure(name, text, os.path.join(figdir, f"{name}.png")) for name, text in fidelity_report.CAPTIONS.items()]
+    return Fidelity(fidelity_report.sentences(data), figs, fidelity_report.tables(data))
 
 
 def main():
@@ -177,25 +243,26 @@ def main():
     rows = claim_rows(a.root, claims, a.seeds)
     figdir = os.path.join(a.root, "figures")
     fid = fidelity(a.fidelity, figdir) if a.fidelity else None
-    head = pages.Head(a.profile, datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
-                      platform.node(), a.runs, a.description, fid.sentences if fid else None)
+    head = Head(a.profile, datetime.datetime.now().astimezone().isoformat(timespec="seconds"), platform.node(),
+                a.runs, a.description, fid.sentences if fid else None)
     twin = cl.Data(a.twin) if a.twin else None
     cal = calibrated(a, claims)
-    html = pages.render(pages.Page(
+    page = Page(
         head, rows, fid, wl_rows(a.root), paper_figures(a.root, a.twin),
         costs(d, a.runs) + (costs(twin, a.runs, " calibrated") if twin else []),
         tradeoff.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
         scenes(d, a.runs) + (scenes(twin, a.runs, " calibrated") if twin else []),
         provenance(d, a.runs, a.scenes) + (provenance(twin, a.runs, None) if twin else []),
         cal, wl_rows(a.twin) if twin else None,
-        movie(a.movie_run, a.root, a.twin, os.path.dirname(os.path.abspath(a.out))) if a.movie_run else None))
+        movie(a.movie_run, a.root, a.twin, os.path.dirname(os.path.abspath(a.out))) if a.movie_run else None)
     with open(a.out, "w") as f:
-        f.write(html)
+        f.write(templates.render("report.html", page=page))
     if a.markdown:
         with open(a.markdown, "w") as f:
-            f.write(pages.calibrated_markdown(a.profile, rows, cal) if cal else
+            f.write(templates.render("calibrated.md", profile=a.profile, rows=rows, cal=cal,
+                                     phenomena=page.phenomena) if cal else
                     f"The {a.profile} profile has no calibrated twin.\n")
-    print(f"report: {len(rows)} claims ({pages.counts(rows)}) -> {a.out}", file=sys.stderr)
+    print(f"report: {len(rows)} claims ({page.verdicts}) -> {a.out}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The report's speed-against-accuracy section (issue 6), from tradeoff.h5, as data (study):
-granular_workflow.pages renders it in report.html, and alone:
+"""The report's speed-against-accuracy section (issue 6), from tradeoff.h5, as data (tradeoff.study):
+workflow/report/_tradeoff.html renders it in report.html, and alone (tradeoff.html):
 
     tradeoff_report.py --in results/<profile>/tradeoff.h5 --figures results/<profile>/figures \
         --profile ci [--ci-scenes config/scenes/ci] --out results/<profile>/tradeoff.html
@@ -10,7 +10,7 @@ import argparse
 import os
 import sys
 
-from granular_workflow.pages import tradeoff_page
+from granular_workflow import templates
 from granular_workflow.tradeoff import study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -30,7 +30,7 @@ def main():
         sys.exit(2)
     tmp = a.out + ".tmp"
     with open(tmp, "w") as f:
-        f.write(tradeoff_page(study(a.inp, a.figures, a.profile, a.ci_scenes)))
+        f.write(templates.render("tradeoff.html", tradeoff=study(a.inp, a.figures, a.profile, a.ci_scenes)))
     os.replace(tmp, a.out)
 
 

@@ -1,7 +1,8 @@
 """The paper's claims (workflow/claims.yaml, the one home of the paper's numbers) against our runs:
 the paper's value of a claim (`value("meanP_B")` is 0.81, which figures draw beside ours), one
-measure per claim kind (claims.yaml `measure`), the verdict rules, and the agreement over seeds.
-Data, no HTML: pages.py renders the rows.
+measure per claim kind (claims.yaml `measure`), the verdict rules, the agreement over seeds, the
+verdicts counted, and which of the paper's phenomena hold where (as stated, calibrated). Data, no
+HTML: the templates (workflow/report/) render the rows.
 
     rows = across_seeds([claims_table(Data(root), claims)] + [claims_table(Data(root, "~s2"), claims)])
 """
@@ -9,6 +10,7 @@ Data, no HTML: pages.py renders the rows.
 import functools
 import math
 import os
+from dataclasses import dataclass
 
 import numpy as np
 import yaml
@@ -294,3 +296,71 @@ def across_seeds(per_seed):
             row["spread"] = None
         out.append(row)
     return out
+
+
+# ---------------------------------------------------------------- the verdicts counted, the phenomena
+
+VERDICTS = ("agrees", "differs", "inconclusive", SEED_DEPENDENT, "qualitative", "n/a")
+FITTED = "fitted"  # a calibrated claim's verdict where the calibration was fitted to it
+
+
+def counts(rows):
+    """{verdict: how many rows have it} for every verdict of VERDICTS."""
+    return {w: sum(r["verdict"] == w for r in rows) for w in VERDICTS}
+
+
+def judged(rows, fitted=()):
+    """The rows that count as evidence: a claim the calibration was fitted to does not."""
+    return [r for r in rows if r["id"] not in fitted]
+
+
+def short_name(row):
+    """A claim's name in the lists: its figure and its `short` (claims.yaml)."""
+    return f"{row['figure']}: {row.get('short', row['claim'])}"
+
+
+@dataclass
+class Calibrated:
+    rows: list  # across_seeds rows of the calibrated twin
+    calibration: dict  # calibration.json
+    fitted: list  # claim ids the calibration was fitted to: no evidence there
+
+    def pairs(self, rows):
+        """(as stated, calibrated, fitted) for each claim: its rows on both sides, and whether the
+        calibration was fitted to it."""
+        return [(r, c, r["id"] in self.fitted) for r, c in zip(rows, self.rows)]
+
+    def verdict(self, row):
+        """A calibrated row's verdict: FITTED where the calibration was fitted to the claim."""
+        return FITTED if row["id"] in self.fitted else row["verdict"]
+
+    def judged(self):
+        """The calibrated rows that are evidence (fitted ones left out)."""
+        return judged(self.rows, self.fitted)
+
+    def counts(self):
+        """The calibrated verdicts counted over the claims that are evidence."""
+        return counts(self.judged())
+
+
+PHENOMENA = ("at the calibrated states and as stated", "only at the calibrated states", "only as stated",
+             "at neither", "not judged (qualitative, not measured or seed-dependent)")
+
+
+def phenomena(rows, cal):
+    """{group of PHENOMENA: [short names]}: which of the paper's phenomena the model shows where (a claim
+    agrees as stated, calibrated, both; at neither where either side differs or is inconclusive); the
+    claims the calibration was fitted to are left out."""
+    groups = {k: [] for k in PHENOMENA}
+    for r, c, fitted in cal.pairs(rows):
+        if fitted:
+            continue
+        a, b = r["verdict"] == "agrees", c["verdict"] == "agrees"
+        if a or b:
+            key = PHENOMENA[0] if a and b else PHENOMENA[1] if b else PHENOMENA[2]
+        elif {r["verdict"], c["verdict"]} & {"differs", "inconclusive"}:
+            key = PHENOMENA[3]
+        else:
+            key = PHENOMENA[4]
+        groups[key].append(short_name(r))
+    return groups

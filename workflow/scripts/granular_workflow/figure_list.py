@@ -1,7 +1,10 @@
 """The paper's figures, in the report's order: name -> the files it reads, as
 (run, file) pairs. The workflow builds a figure by default only when every run
 it needs is configured with that measurement (common.smk); the report shows
-them in this order; the tests expect exactly these."""
+them in this order; the tests expect exactly these. Figure and Movie: a figure
+or a movie as a page shows it (its files, its caption, the calibrated twin's)."""
+
+from dataclasses import dataclass
 
 FIGURES = {
     "fig01": [("A", "gr.h5"), ("A", "run.h5")],
@@ -24,3 +27,23 @@ FIGURES = {
 # every run and study point: name -> (the paper's figure it follows in the report, whether it is
 # shown beside its calibrated twin's; the rheology's points hold the twin's runs already).
 GAP_FIGURES = {"inside_gap": ("fig09", True), "rheology": ("wl_table", False)}
+
+
+@dataclass
+class Figure:
+    name: str
+    caption: str
+    path: str  # a PNG; a figure whose file is missing is left out
+    twin_path: str = None  # the calibrated twin's PNG, drawn beside it
+
+
+@dataclass
+class Movie:
+    run: str
+    caption: str
+    path: str  # movie.mp4; a movie whose file is missing is left out
+    poster: str  # its first frame, PNG
+    href: str  # the movie relative to the page, for a movie too large to embed
+    twin_path: str = None  # the calibrated twin's, drawn beside it
+    twin_poster: str = None
+    twin_href: str = None

@@ -16,6 +16,10 @@ packing (init.h5: shear needs only the same grains and box).
 
 Used by workflow/rules/tradeoff.smk (at parse time, so a bad sweep stops
 before any job) and by the scene rule, which writes derived scene files.
+`study` reads a finished sweep's findings back (tradeoff.h5) for the pages:
+the cheapest point for each accuracy, the ci run's point, the finite-size
+comparison with its decisions (how many sigma, whether the shapes differ);
+the templates (workflow/report/) only spell them.
 """
 
 import copy
@@ -29,7 +33,7 @@ from typing import Optional
 import h5py
 import numpy as np
 
-from .pages import Figure, Tradeoff
+from .figure_list import Figure
 
 
 class SweepError(ValueError):
@@ -265,9 +269,11 @@ def read(path):
 
 def cheapest(d):
     """For each target X of TARGETS, the cheapest point of the sweep that gets the mean P* within X %
-    (rms over seeds): {"floor": the reference's own error in %, "rows": [(X, point)], "missed": the X no
-    point reaches, "best": the most accurate point (None without any)}."""
+    (rms over seeds): {"floor": the reference's own error in %, "rows": [(X, point, resolved)], "missed":
+    the X no point reaches, "best": the most accurate point (None without any)}. A target under twice
+    the floor is not resolved by the sweep (resolved False)."""
     p, ref = d["points"], d["reference"]
+    floor = 100 * ref["mean_P_error"] / abs(ref["mean_P"])
     rows, missed = [], []
     cand = np.where((p["is_reference"] == 0) & np.isfinite(p["err_mean_P"]))[0]
     for x in TARGETS:
@@ -275,9 +281,28 @@ def cheapest(d):
         if not ok:
             missed.append(x)
             continue
-        rows.append((x, min(ok, key=lambda k: p["cpu"][k])))
+        rows.append((x, min(ok, key=lambda k: p["cpu"][k]), x >= 2 * floor))
     best = min(cand, key=lambda i: p["err_mean_P"][i]) if len(cand) else None
-    return {"floor": 100 * ref["mean_P_error"] / abs(ref["mean_P"]), "rows": rows, "missed": missed, "best": best}
+    return {"floor": floor, "rows": rows, "missed": missed, "best": best}
+
+
+def finite_size(fs):
+    """The finite-size comparison (tradeoff.h5 finite_size) with what follows from it: the larger's mean
+    P* less the smaller's (difference, in % of the smaller's: relative) and by how many standard errors
+    (sigma, NaN without an error); whether the standardised PDFs' shapes differ beyond twice the
+    seed-to-seed KS distance (shape_differs, None with one seed: no noise floor); whether the
+    crystalline fractions were measured (crystal)."""
+    out = dict(fs)
+    if not fs.get("available"):
+        return out
+    dm = fs["large_mean_P"] - fs["small_mean_P"]
+    se = math.hypot(fs["small_mean_P_error"], fs["large_mean_P_error"])
+    floor = fs["ks_shape_between_seeds"]
+    out.update(difference=dm, relative=100 * dm / fs["small_mean_P"],
+               sigma=abs(dm) / se if se > 0 else float("nan"),
+               shape_differs=bool(fs["ks_shape"] > 2 * floor) if math.isfinite(floor) else None,
+               crystal=math.isfinite(fs.get("large_crystal", float("nan"))))
+    return out
 
 
 def ci_point(run, ci_scenes):
@@ -299,14 +324,23 @@ def ci_index(p, cp):
     return hit[0] if hit else None
 
 
+@dataclass
+class Tradeoff:
+    profile: str
+    runs: dict  # run -> read's record with its "cheapest", "ci", "with_low_slope" and "finite_size" finding
+    figures: list  # figure_list.Figure, one a run
+
+
 def study(path, figdir, profile, ci_scenes=None):
-    """The section's data (page.Tradeoff): each run's points, reference and finite-size comparison with
-    its cheapest points, its ci point and its figure."""
+    """The section's data (Tradeoff): each run's points, reference and finite-size finding with its
+    cheapest points, its ci point (None where the ci run is no point of the sweep), how many points have
+    a low-frequency slope, and its figure."""
     data = read(path)
     for run, d in data.items():
         d["cheapest"] = cheapest(d)
         d["ci"] = ci_index(d["points"], ci_point(run, ci_scenes))
         d["with_low_slope"] = int(np.isfinite(d["points"]["err_slope_low"]).sum())
+        d["finite_size"] = finite_size(d["finite_size"])
     figs = [Figure(f"tradeoff_{run}", f"accuracy against cost of run {run}'s sweep; the line is the Pareto front.",
                    os.path.join(figdir, f"tradeoff_{run}.png")) for run in data]
     return Tradeoff(profile, data, figs)
