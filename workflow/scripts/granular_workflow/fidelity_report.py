@@ -1,8 +1,8 @@
 """Why our numbers differ from the paper's (docs/FIDELITY.md), as data: two sentences computed from
 the study's numbers (sentences), its tables (tables: title, header, rows of text) and its figures'
 captions. The report's template (workflow/report/report.html) renders them; markdown() writes the
-same tables as fidelity.md (for docs/FIDELITY.md). The sentences say what the numbers say: where no solid fraction of the scan
-reaches the paper's value, they say that instead.
+same tables as fidelity.md (for docs/FIDELITY.md). The sentences say what the numbers say: where no
+solid fraction of the scan reaches the paper's value, they say that instead.
 """
 
 import json

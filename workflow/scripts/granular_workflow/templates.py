@@ -76,7 +76,7 @@ def calibration_table(calibration):
 @functools.lru_cache(maxsize=None)
 def environment(folder=TEMPLATES):
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(folder),
-                             autoescape=jinja2.select_autoescape(enabled_extensions=("html",), default=False),
+                             autoescape=jinja2.select_autoescape(enabled_extensions=("html", "html.j2"), default=False),
                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
                              undefined=jinja2.StrictUndefined)
     env.filters.update(fmt=fmt, png=png, video=video, json=json.dumps,
