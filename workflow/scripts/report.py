@@ -23,7 +23,9 @@ from dataclasses import dataclass, field
 import yaml
 
 from granular_workflow import calibration, claims as cl, fidelity_report, stage_files, templates, tradeoff
+from granular_workflow.claims import Calibrated
 from granular_workflow.figure_list import FIGURES, GAP_FIGURES, Figure, Movie
+from granular_workflow.tradeoff import Tradeoff
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 NAN = float("nan")
@@ -75,10 +77,10 @@ class Page:
     wl: list = None  # the W_l table's CSV rows (header first); None: no table
     figures: list = field(default_factory=list)
     costs: list = field(default_factory=list)
-    tradeoff: tradeoff.Tradeoff = None  # tradeoff.study
+    tradeoff: Tradeoff = None  # tradeoff.study
     scenes: list = field(default_factory=list)  # (run, scene dict)
     provenance: list = field(default_factory=list)
-    calibrated: cl.Calibrated = None
+    calibrated: Calibrated = None
     wl_twin: list = None  # the twin's W_l table
     movie: Movie = None  # run E's, after Fig 9
 
@@ -144,7 +146,7 @@ def calibrated(a, claims):
         return None
     with open(a.calibration) as f:
         cal = json.load(f)
-    return cl.Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
+    return Calibrated(claim_rows(a.twin, claims, a.twin_seeds), cal, calibration.fitted_claims(cal))
 
 
 def wl_rows(root):
