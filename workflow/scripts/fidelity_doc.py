@@ -19,7 +19,7 @@ import os
 import sys
 
 from granular_workflow import fidelity_report
-from granular_workflow.formatting import markdown_table
+from granular_workflow.markdown import table as markdown_table
 from granular_workflow.templates import calibration_table
 
 MARKS = {

@@ -5,7 +5,8 @@
   stage_files     reading the four stage files: run.h5, gr.h5, order.h5, spectra.h5 (H5MD)
   claims          the paper's claims (workflow/claims.yaml): its numbers, our measure, the verdicts,
                   the verdicts counted and the phenomena (as stated, calibrated)
-  formatting      numbers and text as pages and names spell them (a Markdown table too)
+  formatting      numbers and text as pages and names spell them
+  markdown        Markdown tables as the generated docs spell them
   templates       the pages' Jinja2 templates (workflow/report/: report.html, tradeoff.html,
                   calibrated.md, page.css) and their filters
   figure_list     which figure reads which run's files; a figure and a movie as a page shows them

@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from .formatting import fmt, markdown_table
+from .markdown import table as markdown_table
+from .formatting import fmt
 
 RUN_FOR_PAPER = "B"  # the run whose P* and mean free time the paper gives both
 SHEAR_RATE = 4.0  # 2U/Lz of the paper's cell (1/s), for its mean free time as gamma tau

@@ -26,14 +26,3 @@ def fmt(v, digits=3):
 def short(x):
     """The shortest spelling of a number for a name: 0.48, 1e-05 (a point's or scene's name carries it)."""
     return f"{x:g}"
-
-
-def markdown_cell(x):
-    """Text as a Markdown table's cell: a | spelled /."""
-    return str(x).replace("|", "/")
-
-
-def markdown_table(head, rows):
-    """A Markdown table: a header row of `head`, a row per item of `rows`."""
-    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-                     + ["| " + " | ".join(markdown_cell(c) for c in r) + " |" for r in rows])

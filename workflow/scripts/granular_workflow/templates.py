@@ -26,7 +26,8 @@ import os
 
 import jinja2
 
-from .formatting import fmt, markdown_cell
+from . import markdown
+from .formatting import fmt
 
 TEMPLATES = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "report"))
 
@@ -80,7 +81,7 @@ def environment(folder=TEMPLATES):
                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
                              undefined=jinja2.StrictUndefined)
     env.filters.update(fmt=fmt, png=png, video=video, json=json.dumps,
-                       markdown_cell=markdown_cell,
+                       markdown_cell=markdown.cell,
                        verdict_class=lambda word: VERDICT_CLASS.get(word, "na"))
     env.tests.update(existing=existing, finite=finite)
     env.globals.update(calibration_table=calibration_table)

@@ -33,8 +33,6 @@ from typing import Optional
 import h5py
 import numpy as np
 
-from .figure_list import Figure
-
 
 class SweepError(ValueError):
     pass
@@ -328,7 +326,7 @@ def ci_index(p, cp):
 class Tradeoff:
     profile: str
     runs: dict  # run -> read's record with its "cheapest", "ci", "with_low_slope" and "finite_size" finding
-    figures: list  # figure_list.Figure, one a run
+    figures: list  # one a run, each a dict of figure_list.Figure's fields (see study)
 
 
 def study(path, figdir, profile, ci_scenes=None):
@@ -341,6 +339,8 @@ def study(path, figdir, profile, ci_scenes=None):
         d["ci"] = ci_index(d["points"], ci_point(run, ci_scenes))
         d["with_low_slope"] = int(np.isfinite(d["points"]["err_slope_low"]).sum())
         d["finite_size"] = finite_size(d["finite_size"])
-    figs = [Figure(f"tradeoff_{run}", f"accuracy against cost of run {run}'s sweep; the line is the Pareto front.",
-                   os.path.join(figdir, f"tradeoff_{run}.png")) for run in data]
+    # Each figure as a dict of figure_list.Figure's fields, which the templates read alike: this module
+    # imports no page code, so a page's change reruns none of the sweep's jobs (rules/common.smk: code).
+    figs = [{"name": f"tradeoff_{run}", "path": os.path.join(figdir, f"tradeoff_{run}.png"), "twin_path": None,
+             "caption": f"accuracy against cost of run {run}'s sweep; the line is the Pareto front."} for run in data]
     return Tradeoff(profile, data, figs)
