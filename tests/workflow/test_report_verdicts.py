@@ -50,3 +50,36 @@ def test_a_verdict_stands_only_where_every_seed_gives_it(seeds, word, count):
         assert row["spread"] == (min(finite), max(finite))
     else:
         assert row["spread"] is None
+
+
+def _claim(cid, word, seeds=1):
+    return {"id": cid, "figure": "fig02", "run": "B", "claim": f"claim {cid}", "short": cid, "ours": 1.0,
+            "verdict": word, "how": "", "note": "", "seeds": seeds, "spread": None}
+
+
+def test_the_phenomena_sort_each_claim_by_where_it_agrees_and_leave_out_fitted_ones():
+    stated = [_claim(c, w) for c, w in [("a", "agrees"), ("b", "differs"), ("c", "agrees"), ("d", "differs"),
+                                        ("e", "qualitative"), ("f", "agrees")]]
+    calibrated = [_claim(c, w) for c, w in [("a", "agrees"), ("b", "agrees"), ("c", "differs"),
+                                            ("d", "inconclusive"), ("e", "n/a"), ("f", "agrees")]]
+    cal = claims.Calibrated(calibrated, {}, ["f"])
+    groups = claims.phenomena(stated, cal)
+    assert list(groups) == list(claims.PHENOMENA)
+    assert [len(v) for v in groups.values()] == [1, 1, 1, 1, 1]
+    assert groups[claims.PHENOMENA[1]] == ["fig02: b"]
+    assert cal.verdict(calibrated[-1]) == claims.FITTED and cal.verdict(calibrated[0]) == "agrees"
+    assert len(cal.judged()) == 5 and cal.counts()["agrees"] == 2 and sum(cal.counts().values()) == 5
+
+
+def test_calibrated_md_renders_from_the_data_and_a_missing_field_stops_it():
+    jinja2 = pytest.importorskip("jinja2")
+    from granular_workflow import templates
+
+    stated = [_claim("a", "agrees", 2) | {"paper": 0.5, "spread": (0.9, 1.1)}, _claim("b|c", "n/a", 0)]
+    cal = claims.Calibrated([_claim("a", "differs"), _claim("b|c", "agrees")], {}, ["b|c"])
+    md = templates.render("calibrated.md", profile="ci", rows=stated, cal=cal, phenomena=claims.phenomena(stated, cal))
+    assert md.startswith("### The ci profile's claims, as stated and calibrated\n\n") and md.endswith(" |\n")
+    assert "fitted to b|c, which" in md and "1 (2 seeds: 0.9 to 1.1)" in md
+    assert "| fig02 | B | b/c | - | not measured | n/a | 1 (one seed) | fitted |" in md
+    with pytest.raises(jinja2.UndefinedError):
+        templates.render("calibrated.md", profile="ci", rows=stated, cal=cal)
