@@ -12,13 +12,10 @@ import csv
 import os
 from collections import defaultdict
 
-import jinja2
 import yaml
 
-from granular_workflow import pages, study_file
+from granular_workflow import study_file, templates
 from granular_workflow.formatting import fmt
-
-TEMPLATES = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "report"))
 
 
 def _number(x):
@@ -61,16 +58,13 @@ def main():
     for m in spec.get("plot", study_file.DEFAULT_PLOT):
         with open(os.path.join(a.figures, f"{m}.png"), "rb") as f:
             figures.append({"name": m, "png": base64.b64encode(f.read()).decode()})
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), autoescape=True,
-                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
-    env.filters["spell"] = lambda v: "null" if v is None else fmt(v) if isinstance(v, (int, float)) else v
     study = {"name": os.path.splitext(os.path.basename(a.study))[0], "path": os.path.relpath(a.study),
              "question": spec["question"], "profile": spec["profile"], "base": spec.get("base", spec.get("scene")),
              "base_is_run": "base" in spec, "t_star": spec["length"]["t_star"],
              "transient": spec["length"]["transient"], "seeds": spec["seeds"], "set": spec.get("set", {}),
              "vary": spec["vary"], "combine": spec.get("combine", "cross")}
-    html = env.get_template("study.html.j2").render(
-        study=study, css=pages.CSS, figures=figures, table=table(spec, rows),
+    html = templates.render(
+        "study.html.j2", study=study, figures=figures, table=table(spec, rows),
         points=sorted({r["point"] for r in rows}), reused=sorted({r["reuses"] for r in rows if r["reuses"]}))
     tmp = f"{a.out}.tmp-{os.getpid()}"
     with open(tmp, "w") as f:

@@ -1,13 +1,15 @@
 """The pages' Jinja2 templates and their filters. The templates are workflow/report/: report.html,
 tradeoff.html (the speed-against-accuracy section alone), calibrated.md (the claims as stated and
-calibrated, for docs/FIDELITY.md), page.css (the one stylesheet), and the parts they share,
-_parts.html (a table, an embedded figure, the movie), _tradeoff.html (the section in both pages)
-and _claims.txt (the sentences the report and calibrated.md share). HTML is escaped as it is
-written (.html), Markdown is not (.md, .txt); a field a template names and the data lacks stops
-the rendering (StrictUndefined). The data is the data side's (claims, tradeoff, fidelity_report,
-report.py); templates and filters only spell it:
+calibrated, for docs/FIDELITY.md), study.html.j2 (a study file's page), page.css (the one
+stylesheet), and the parts they share: _parts.html (a table, an embedded figure, the movie),
+_tradeoff.html (the section in both pages) and _claims.txt (the sentences the report and
+calibrated.md share). HTML is escaped as it is written (.html, .html.j2), Markdown is not (.md,
+.txt); a field a template names and the data lacks stops the rendering (StrictUndefined). The data
+is the data side's (claims, tradeoff, fidelity_report, report.py); templates and filters only
+spell it:
 
     fmt                    a number as formatting.fmt spells it ('-' for None, 'n/a' not finite)
+    spell                  a study file's value: null for None, a number as fmt, text as it is
     png                    a PNG file as a data: URI (the figures, the movie's poster)
     video(href)            a movie.mp4 as its src: a data: URI up to EMBED_VIDEO_BYTES, else href
     json                   a value as JSON
@@ -55,6 +57,10 @@ def video(path, href):
     return _data_uri(path, "video/mp4") if os.path.getsize(path) <= EMBED_VIDEO_BYTES else href
 
 
+def spell(v):
+    return "null" if v is None else fmt(v) if isinstance(v, (int, float)) else v
+
+
 def existing(path):
     return bool(path) and os.path.exists(path)
 
@@ -80,7 +86,7 @@ def environment(folder=TEMPLATES):
                              autoescape=jinja2.select_autoescape(enabled_extensions=("html", "html.j2"), default=False),
                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
                              undefined=jinja2.StrictUndefined)
-    env.filters.update(fmt=fmt, png=png, video=video, json=json.dumps,
+    env.filters.update(fmt=fmt, spell=spell, png=png, video=video, json=json.dumps,
                        markdown_cell=markdown.cell,
                        verdict_class=lambda word: VERDICT_CLASS.get(word, "na"))
     env.tests.update(existing=existing, finite=finite)
