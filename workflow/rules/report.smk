@@ -1,5 +1,6 @@
 # The report: every figure embedded, run E's movie, the paper's numbers beside ours, run costs, provenance.
-# report.py gathers the data, granular_workflow.claims judges the claims, .pages renders the page.
+# report.py gathers the data, granular_workflow.claims judges the claims, the templates of
+# workflow/report/ (granular_workflow.templates) render the page and calibrated.md.
 
 rule report:
     input:
