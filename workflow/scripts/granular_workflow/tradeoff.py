@@ -16,6 +16,10 @@ packing (init.h5: shear needs only the same grains and box).
 
 Used by workflow/rules/tradeoff.smk (at parse time, so a bad sweep stops
 before any job) and by the scene rule, which writes derived scene files.
+`study` reads a finished sweep's findings back (tradeoff.h5) for the pages:
+the cheapest point for each accuracy, the ci run's point, the finite-size
+comparison with its decisions (how many sigma, whether the shapes differ);
+the templates (workflow/report/) only spell them.
 """
 
 import copy
@@ -25,6 +29,9 @@ import os
 import re
 from dataclasses import dataclass
 from typing import Optional
+
+import h5py
+import numpy as np
 
 
 class SweepError(ValueError):
@@ -241,3 +248,99 @@ def manifest_entry(p, paths):
         "axis": p.axis, "run": p.run, "size": p.size, "t_star": p.t_star, "transient": p.transient,
         "sample": p.sample, "tc": p.tc, "seeds": list(p.seeds), "files": paths,
     }
+
+
+TARGETS = (1, 2, 5, 10, 20, 50)  # percent, for the mean P* table
+
+
+def read(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        for run in f:
+            g = f[run]
+            pts = {k: g["points"][k][()] for k in g["points"]}
+            pts["axis"] = np.array([x.decode() if isinstance(x, bytes) else x for x in pts["axis"]])
+            out[run] = {"points": pts, "reference": dict(g["reference"].attrs),
+                        "finite_size": dict(g["finite_size"].attrs)}
+    return out
+
+
+def cheapest(d):
+    """For each target X of TARGETS, the cheapest point of the sweep that gets the mean P* within X %
+    (rms over seeds): {"floor": the reference's own error in %, "rows": [(X, point, resolved)], "missed":
+    the X no point reaches, "best": the most accurate point (None without any)}. A target under twice
+    the floor is not resolved by the sweep (resolved False)."""
+    p, ref = d["points"], d["reference"]
+    floor = 100 * ref["mean_P_error"] / abs(ref["mean_P"])
+    rows, missed = [], []
+    cand = np.where((p["is_reference"] == 0) & np.isfinite(p["err_mean_P"]))[0]
+    for x in TARGETS:
+        ok = [i for i in cand if 100 * p["err_mean_P"][i] <= x]
+        if not ok:
+            missed.append(x)
+            continue
+        rows.append((x, min(ok, key=lambda k: p["cpu"][k]), x >= 2 * floor))
+    best = min(cand, key=lambda i: p["err_mean_P"][i]) if len(cand) else None
+    return {"floor": floor, "rows": rows, "missed": missed, "best": best}
+
+
+def finite_size(fs):
+    """The finite-size comparison (tradeoff.h5 finite_size) with what follows from it: the larger's mean
+    P* less the smaller's (difference, in % of the smaller's: relative) and by how many standard errors
+    (sigma, NaN without an error); whether the standardised PDFs' shapes differ beyond twice the
+    seed-to-seed KS distance (shape_differs, None with one seed: no noise floor); whether the
+    crystalline fractions were measured (crystal)."""
+    out = dict(fs)
+    if not fs.get("available"):
+        return out
+    dm = fs["large_mean_P"] - fs["small_mean_P"]
+    se = math.hypot(fs["small_mean_P_error"], fs["large_mean_P_error"])
+    floor = fs["ks_shape_between_seeds"]
+    out.update(difference=dm, relative=100 * dm / fs["small_mean_P"],
+               sigma=abs(dm) / se if se > 0 else float("nan"),
+               shape_differs=bool(fs["ks_shape"] > 2 * floor) if math.isfinite(floor) else None,
+               crystal=math.isfinite(fs.get("large_crystal", float("nan"))))
+    return out
+
+
+def ci_point(run, ci_scenes):
+    """(size, t*) of the ci profile's run, to find it among the sweep's points."""
+    if not ci_scenes:
+        return None
+    path = os.path.join(ci_scenes, f"{run}.json")
+    if not os.path.exists(path):
+        return None
+    s = json.load(open(path))
+    return s["geometry"]["box"][0], s["run"]["end"].get("t_star")
+
+
+def ci_index(p, cp):
+    """The sweep point that is the ci run (its size and t*, not the reference), None if there is none."""
+    hit = [] if cp is None else [
+        i for i in range(len(p["axis"]))
+        if abs(p["size"][i] - cp[0]) < 1e-9 and abs(p["t_star"][i] - cp[1]) < 1e-9 and p["is_reference"][i] == 0]
+    return hit[0] if hit else None
+
+
+@dataclass
+class Tradeoff:
+    profile: str
+    runs: dict  # run -> read's record with its "cheapest", "ci", "with_low_slope" and "finite_size" finding
+    figures: list  # one a run, each a dict of figure_list.Figure's fields (see study)
+
+
+def study(path, figdir, profile, ci_scenes=None):
+    """The section's data (Tradeoff): each run's points, reference and finite-size finding with its
+    cheapest points, its ci point (None where the ci run is no point of the sweep), how many points have
+    a low-frequency slope, and its figure."""
+    data = read(path)
+    for run, d in data.items():
+        d["cheapest"] = cheapest(d)
+        d["ci"] = ci_index(d["points"], ci_point(run, ci_scenes))
+        d["with_low_slope"] = int(np.isfinite(d["points"]["err_slope_low"]).sum())
+        d["finite_size"] = finite_size(d["finite_size"])
+    # Each figure as a dict of figure_list.Figure's fields, which the templates read alike: this module
+    # imports no page code, so a page's change reruns none of the sweep's jobs (rules/common.smk: code).
+    figs = [{"name": f"tradeoff_{run}", "path": os.path.join(figdir, f"tradeoff_{run}.png"), "twin_path": None,
+             "caption": f"accuracy against cost of run {run}'s sweep; the line is the Pareto front."} for run in data]
+    return Tradeoff(profile, data, figs)
