@@ -16,6 +16,7 @@ rule report:
         fidelity=lambda wc: fidelity_targets(wc.profile),
         twin=lambda wc: twin_inputs(wc.profile),
         movies=lambda wc: report_movies(wc.profile),
+        scan=lambda wc: scan_targets(wc.profile),
     output:
         html=f"{RES}/{{profile}}/report.html",
         markdown=f"{RES}/{{profile}}/calibrated.md",
@@ -33,7 +34,8 @@ rule report:
                           if all_extra_seeds(wc.profile) else ""),
         twin=lambda wc: twin_flags(wc.profile),
         movie=lambda wc: f"--movie-run {REPORT_MOVIE_RUN}" if report_movies(wc.profile) else "",
+        scan=lambda wc: f"--scan {RES}/{wc.profile}/windows.json" if scan_targets(wc.profile) else "",
     shell:
         f"MPLBACKEND=Agg {PY} {{input.script}} --profile {{wildcards.profile}} --description {{params.description}} "
         "--root {params.root} "
-        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} {params.tradeoff} {params.fidelity} {params.seeds} {params.twin} {params.movie} --out {output.html} --markdown {output.markdown} > {log} 2>&1"
+        "--runs {params.runs} --claims {input.claims} --scenes {params.scenes} {params.tradeoff} {params.fidelity} {params.seeds} {params.twin} {params.movie} {params.scan} --out {output.html} --markdown {output.markdown} > {log} 2>&1"

@@ -22,7 +22,8 @@ from dataclasses import dataclass, field
 
 import yaml
 
-from granular_workflow import calibration, claims as cl, fidelity_report, stage_files, templates, tradeoff
+from granular_workflow import (calibration, claims as cl, fidelity_report, scan_findings, stage_files, templates,
+                               tradeoff)
 from granular_workflow.claims import Calibrated
 from granular_workflow.figure_list import FIGURES, GAP_FIGURES, Figure, Movie
 from granular_workflow.tradeoff import Tradeoff
@@ -83,6 +84,7 @@ class Page:
     calibrated: Calibrated = None
     wl_twin: list = None  # the twin's W_l table
     movie: Movie = None  # run E's, after Fig 9
+    scan: dict = None  # where along the scan each claim holds (scan_findings.opening)
 
     @property
     def verdicts(self):
@@ -233,6 +235,7 @@ def main():
     ap.add_argument("--twin-seeds", nargs="*", type=int, default=[], help="the twin's extra seeds")
     ap.add_argument("--ci-scenes", default=os.path.join(HERE, "..", "..", "config", "scenes", "ci"))
     ap.add_argument("--movie-run", default=None, help="the run whose movie.mp4 stands after Fig 9 (E)")
+    ap.add_argument("--scan", default=None, help="results/<profile>/windows.json: where each claim holds, the scan")
     ap.add_argument("--out", required=True)
     ap.add_argument("--markdown", default=None,
                     help="calibrated.md: the claims as stated and calibrated (docs/FIDELITY.md's generated part)")
@@ -249,14 +252,19 @@ def main():
                 a.runs, a.description, fid.sentences if fid else None)
     twin = cl.Data(a.twin) if a.twin else None
     cal = calibrated(a, claims)
+    figures = paper_figures(a.root, a.twin)
+    if a.scan:
+        figures += [Figure(name, caption, os.path.join(figdir, f"{name}.png"))
+                    for name, caption in scan_findings.CAPTIONS.items()]
     page = Page(
-        head, rows, fid, wl_rows(a.root), paper_figures(a.root, a.twin),
+        head, rows, fid, wl_rows(a.root), figures,
         costs(d, a.runs) + (costs(twin, a.runs, " calibrated") if twin else []),
         tradeoff.study(a.tradeoff, figdir, a.profile, a.ci_scenes) if a.tradeoff else None,
         scenes(d, a.runs) + (scenes(twin, a.runs, " calibrated") if twin else []),
         provenance(d, a.runs, a.scenes) + (provenance(twin, a.runs, None) if twin else []),
         cal, wl_rows(a.twin) if twin else None,
-        movie(a.movie_run, a.root, a.twin, os.path.dirname(os.path.abspath(a.out))) if a.movie_run else None)
+        movie(a.movie_run, a.root, a.twin, os.path.dirname(os.path.abspath(a.out))) if a.movie_run else None,
+        scan_findings.opening(scan_findings.read(a.scan)) if a.scan else None)
     with open(a.out, "w") as f:
         f.write(templates.render("report.html", page=page))
     if a.markdown:

@@ -7,6 +7,13 @@ import math
 from . import claims
 from .formatting import fmt
 
+CAPTIONS = {
+    "scan_map": "each claim along the scan (results/<profile>/scan.csv): its verdict across the seeds at each "
+                "point of its run's grid, from below the calibrated solid fraction (open diamond) up to the stated "
+                "one (triangle); a map of the model, not a verdict.",
+    "states": "the state c(z) shows at each point of the scan (fluid; a crystal at one wall, at both, across the "
+              "gap), each point's mean P* over the seeds in its cell.",
+}
 PAPER_PSTAR = {c["run"]: c["paper"] for c in claims.all_claims() if c["measure"] == "mean_pstar"}
 
 
@@ -36,12 +43,18 @@ def lines(windows):
     return out
 
 
+def opening(windows):
+    """What the report's opening shows: a line for each claim that holds somewhere on the grid, then
+    the claims that hold nowhere and those judged on the figures, by name."""
+    rows = lines(windows)
+    name = [f"{r['short']} ({r['run']})" for r in rows]
+    return {"holds": [sentence(r) for r in rows if r["where"] and r["kind"] != "qualitative"],
+            "nowhere": [n for n, r in zip(name, rows) if not r["where"] and r["kind"] != "qualitative"],
+            "qualitative": [n for n, r in zip(name, rows) if r["kind"] == "qualitative"]}
+
+
 def sentence(r):
-    """The line the report's opening shows for one claim."""
-    if r["kind"] == "qualitative":
-        return f"{r['short']} ({r['run']}): judged on the figures, not on the grid."
-    if r["where"] is None:
-        return f"{r['short']} ({r['run']}): holds nowhere on the grid."
+    """The line for a claim that holds somewhere on the grid."""
     paper = f"the paper's {fmt(r['paper_P_star'])}" if r["paper_P_star"] is not None else "the paper gives none"
     lo, hi = r["P_star"] if r["P_star"] else (None, None)
     pstar = fmt(lo) if lo == hi else f"{fmt(lo)} to {fmt(hi)}"
