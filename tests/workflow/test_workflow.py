@@ -62,7 +62,8 @@ def test_report_has_every_claim_and_embeds_figures(ci_run):
     has_twin = "ci" in config.get("calibration", {})
     twin = len(FIGURES) if has_twin else 0  # each beside its calibrated twin
     gap = sum(1 + (paired and has_twin) for _, paired in GAP_FIGURES.values())  # inside the gap, rheology
-    assert html.count('src="data:image/png;base64,') == len(FIGURES) + twin + len(tradeoff) + fidelity + gap
+    scan = 2 if os.path.exists(os.path.join(ROOT, "config", "studies", "scan-ci.yaml")) else 0  # map, states
+    assert html.count('src="data:image/png;base64,') == len(FIGURES) + twin + len(tradeoff) + fidelity + gap + scan
     assert 'id="why"' in html  # why our numbers differ, above the claims
     assert not re.search(r'src="(?!data:)', html)
     for section in ("Cost of each run", "Scene parameters", "Provenance", "W_l-hat"):
@@ -95,7 +96,7 @@ def test_editing_one_scene_reruns_only_that_run(ci_run):
         assert {r for r, _ in per_run} >= {"initialise", "shear", "measure_gr", "spectra", "calibrated_scene"}
         # Run C's own jobs, its other seeds', the fidelity study's runs derived from it, and its calibrated twin's.
         own = re.compile(r"/ci(-calibrated)?/(C/|C~s\d+/|seeds/C~s\d+\.json|scenes/C\.json|"
-                         r"fidelity/(le|couette|reading)-C-)")
+                         r"fidelity/(le|couette|reading)-C-|studies/scan-ci/C-)")  # and the scan's points of run C
         for rule, outs in per_run:
             for o in outs:
                 assert own.search(o), f"{rule} -> {o} is not run C's"
