@@ -2,7 +2,7 @@
 // repeated runs, for elastic periodic gases and a rough Walton gas, and the
 // memory per grain of the state and the engine's arrays (part by part on stderr).
 //   engine-bench [--n N] [--phi PHI] [--rule smooth|walton] [--observers all|none] [--collisions C] [--repeats R]
-//                [--reorder P] [--scaling]
+//                [--reorder P] [--look-ahead auto|off|O,P,F] [--chunk EVENTS] [--scaling]
 // The observers are, by default, all a gas's collisions can feed (counts,
 // virial, dissipation); `none` times the bare loop.
 // --scaling: the rate from N = 4000 to 1000000 against N = 4000, the
@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
 #else
@@ -36,6 +37,8 @@ struct Options {
   int repeats = 5;
   double skin = kDefaultSkin, growth_rate = 0.02;
   std::uint64_t reorder = kReorderEvents;
+  std::optional<LookAhead> look_ahead;  // unset: the engine's default for N
+  std::uint64_t chunk = 0;  // events a run() call in the timed loop (0: one call), as the shear stage's 65536
 };
 
 struct Point {
@@ -89,6 +92,7 @@ double rate_once(const World& packed, Rule rule, const Options& o, std::size_t& 
   World w = packed;
   Engine<Rule, Observers> engine(w.geometry, w.state, rule, std::nullopt, o.skin);
   engine.set_reorder_period(o.reorder);
+  if (o.look_ahead) engine.set_look_ahead(*o.look_ahead);
   engine.start(0.0);
   engine.run(kNever, o.settle, ~0ull);
   const std::uint64_t collisions = o.collisions;
@@ -96,7 +100,10 @@ double rate_once(const World& packed, Rule rule, const Options& o, std::size_t& 
   const EngineStats s0 = engine.stats;
   CALLGRIND_START_INSTRUMENTATION;
   const std::clock_t start = std::clock();
-  engine.run(kNever, c0 + collisions, ~0ull);
+  if (o.chunk == 0) engine.run(kNever, c0 + collisions, ~0ull);
+  else
+    while (engine.run(kNever, c0 + collisions, o.chunk) != StopReason::Collisions) {
+    }
   const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
   seconds += cpu;
   CALLGRIND_STOP_INSTRUMENTATION;
@@ -194,8 +201,26 @@ int main(int argc, char** argv) {
   app.add_option("--skin", o.skin, "neighbourhood skin, in diameters");
   app.add_option("--reorder", o.reorder, "events per particle between reorderings of the storage (0: never)");
   app.add_option("--growth-rate", o.growth_rate, "the packing's growth rate (--scaling: 1)");
+  std::string look_ahead = "auto";
+  app.add_option("--look-ahead", look_ahead,
+                 "auto (on from N = " + std::to_string(kLookAheadFrom) + "), off, or OPEN,PARTNERS,FAR: buckets ahead")
+      ->check([](const std::string& v) {
+        int a, b, c;
+        char x;
+        return v == "auto" || v == "off" || std::sscanf(v.c_str(), "%d,%d,%d%c", &a, &b, &c, &x) == 3
+                   ? std::string()
+                   : std::string("auto, off or three integers OPEN,PARTNERS,FAR");
+      });
+  app.add_option("--chunk", o.chunk,
+                 "events a run() call in the timed loop, each call writing the state back (0: one call; shear: 65536)");
   app.add_flag("--scaling", scale, "the rate at N = 4000 ... 1000000 against N = 4000");
   CLI11_PARSE(app, argc, argv);
+  if (look_ahead == "off") o.look_ahead = LookAhead{};
+  else if (look_ahead != "auto") {
+    LookAhead a;
+    std::sscanf(look_ahead.c_str(), "%d,%d,%d", &a.open, &a.partners, &a.far);
+    o.look_ahead = a;
+  }
   o.settle = o.collisions / 10;
   const auto run = observers == "all" ? bench<AllObservers> : bench<ObserverSet<>>;
   if (scale) {

@@ -140,6 +140,7 @@ void EventQueue::settle() const {
 
 // A window that no time reaches: home() sends every event to the overflow.
 void EventQueue::clear_window() const {
+  ++window_;
   base_ = -kInf;
   inv_width_ = 1;
   cur_ = -1;

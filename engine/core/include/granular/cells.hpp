@@ -71,6 +71,32 @@ class CellGrid {
       for (const std::int32_t j : members(cells[k].cell)) f(j, cells[k].shift, cells[k].image);
   }
 
+  // For the engine's look-ahead: f(cell) for the cells about c, wrapped where
+  // periodic, without their images (across a sliding side, the cells straight
+  // across: a guess, as a prefetch may be); asking for a cell's members and
+  // for a particle's cell.
+  template <class F>
+  void for_cells_about(int c, F&& f) const {
+    const auto k = coords(c);
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = wrapped(2, k[2] + dz);
+      if (z < 0) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = wrapped(1, k[1] + dy);
+        if (y < 0) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = wrapped(0, k[0] + dx);
+          if (x >= 0) f(index(x, y, z));
+        }
+      }
+    }
+  }
+  void prefetch_cell(int c) const {
+    __builtin_prefetch(&size_[c]);
+    __builtin_prefetch(member_.data() + static_cast<std::size_t>(c) * capacity_);
+  }
+  void prefetch_cell_of(int i) const { __builtin_prefetch(&cell_[i]); }
+
   // The cells along a Morton (Z-order) curve: cells near each other on it are near in space.
   std::vector<std::int32_t> curve() const;
   // The particles stored again: the new k is the old order[k], old i the new to[i].
@@ -86,6 +112,11 @@ class CellGrid {
   int across_slide(const std::array<int, 3>& k, int layer, int sz, double shift_z, std::array<Around, kMostAround>& out,
                    int m) const;
 
+  // Cell index k along side d, wrapped if periodic; -1 off the grid.
+  int wrapped(int d, int k) const {
+    if (k >= 0 && k < n_[d]) return k;
+    return periodic_[d] ? (k + n_[d]) % n_[d] : -1;
+  }
   // Cell index k along side d, wrapped if periodic: false if off the grid.
   bool neighbour(int d, int k, int& wrapped, double& shift, int& side) const {
     shift = 0;

@@ -54,6 +54,27 @@ struct EngineBytes {
 
 enum class StopReason { Time, Collisions, Budget };
 
+// The look-ahead (docs/PERFORMANCE.md, "Look-ahead"): while an event is
+// processed, the records of the next ones are asked for, so that their
+// cache misses overlap instead of coming one after another. Distances are
+// in the calendar's buckets past the one being processed (about two events
+// a bucket): at `open` a bucket's particles are found and their own
+// records asked for; at `partners` their events and lists are read, and the
+// partner's records and the list's flight records asked for; at `far` the
+// partner's list's flight records. It reads and changes nothing the run
+// depends on: with it or without, a run is the same to the bit.
+struct LookAhead {
+  int open = 0, partners = 0, far = 0;  // open 0: off
+  bool on() const { return open > 0; }
+};
+// Where it pays: from this many particles (below, the engine's arrays, some
+// 300 bytes a particle, sit mostly in cache, and the look-ahead's own work
+// costs more than it saves: 0.91 of the rate at 8000, 1.0 at 48000, 1.06 at
+// 64000, 1.85 at 256000).
+constexpr int kLookAheadFrom = 48000;
+constexpr LookAhead kLookAhead{6, 3, 1};
+inline LookAhead default_look_ahead(int particles) { return particles >= kLookAheadFrom ? kLookAhead : LookAhead{}; }
+
 // Events per particle between two reorderings of the storage.
 constexpr std::uint64_t kReorderEvents = 16;
 
@@ -95,6 +116,12 @@ class Engine {
   // Storage is renewed every `events_per_particle` x particles events (0: never, in id order);
   // before start() or restore().
   void set_reorder_period(std::uint64_t events_per_particle) { reorder_every_ = events_per_particle; }
+  // The look-ahead's distances (default_look_ahead of the particles unless set; LookAhead{}: off).
+  void set_look_ahead(LookAhead a) {
+    ahead_ = a;
+    ahead_window_ = ~0u;
+  }
+  LookAhead look_ahead() const { return ahead_; }
   // Checkpoints restore these exactly; the lists and cells follow from them.
   void restore(double now, const Eigen::Matrix3Xd& centre, const Eigen::VectorXd& reach, std::vector<Event> events,
                std::int64_t epoch = 0);
@@ -141,6 +168,13 @@ class Engine {
   StopReason process_events(double until, std::uint64_t max_collisions, std::uint64_t max_events);
   void predict(int i);
   void process(int i, const Event& e);
+  // The look-ahead's step, once an event (after top(), before the event is processed).
+  void fetch_ahead();
+  // A particle's columns of the state that an event reads by id (spin, last collision); its id must be at hand.
+  void fetch_by_id(int i) const {
+    if constexpr (Rule::has_spin) __builtin_prefetch(&state_.w.coeffRef(0, id(i)));
+    if (keeps_last_) __builtin_prefetch(&state_.last_collision.coeffRef(id(i)));
+  }
   // i left its neighbourhood: a new one around where it is now.
   void renew(int i);
   void link_near(int i, bool all);
@@ -175,6 +209,21 @@ class Engine {
   double now_ = 0;
   bool keeps_last_ = true;  // keeps_last_collision(), fixed for one run()
   double sigma_ = 0, sigma_time_ = 0, growth_ = 0;
+  // The look-ahead (fetch_ahead): particles found in the buckets ahead, in a ring, each with its
+  // bucket; seen_ counts them, partners_done_ and far_done_ how many passed the two later stages.
+  // kChains buckets are walked at once, one member each an event, each step reading a link asked
+  // for an event before.
+  struct Ahead {
+    std::int32_t particle, bucket, cell;  // cell: where a Renew event's particle will be (stage two's guess)
+  };
+  static constexpr std::uint32_t kAheadRing = 64;
+  static constexpr int kChains = 4;
+  LookAhead ahead_;
+  std::array<Ahead, kAheadRing> ring_{};
+  std::uint32_t seen_ = 0, partners_done_ = 0, far_done_ = 0;
+  std::array<std::int32_t, kChains> chain_{}, chain_bucket_{};
+  std::int32_t opened_ = 0;  // the last bucket a chain took
+  std::uint32_t ahead_window_ = ~0u;  // the queue's window the ring is of
 };
 
 template <class Rule, class Observers, class Images>
@@ -189,7 +238,8 @@ Engine<Rule, Observers, Images>::Engine(const Geometry& geometry, State& state, 
       // Two neighbourhoods that overlap are at most one diameter and a skin apart.
       cells_(make_cells(geometry_, state_.diameter, state_.diameter + skin_, state_.size())),
       images_(geometry_, cells_),
-      sigma_(state.diameter) {
+      sigma_(state.diameter),
+      ahead_(default_look_ahead(state.size())) {
   images_.fit(cells_);
   near_.reset(state_.size());
   queue_.reset(state_.size());
@@ -423,6 +473,7 @@ StopReason Engine<Rule, Observers, Images>::process_events(double until, std::ui
     if (stats.collisions >= max_collisions) return StopReason::Collisions;
     if (reorder_every_ > 0 && stats.events >= next_reorder_) reorder();
     const int i = queue_.top();
+    if (ahead_.on()) fetch_ahead();
     const Event e = queue_.event(i);
     if (images_.ends_before(std::min(e.time, until))) {
       next_epoch();
@@ -437,6 +488,92 @@ StopReason Engine<Rule, Observers, Images>::process_events(double until, std::ui
     process(i, e);
   }
   return StopReason::Budget;
+}
+
+// Prefetches only: what it reads decides nothing (a bucket's members in the
+// order of its list, events that may be stale by the time they come), so it
+// never changes a result, only which lines are in cache.
+template <class Rule, class Observers, class Images>
+void Engine<Rule, Observers, Images>::fetch_ahead() {
+  const std::int32_t cur = queue_.current_bucket();
+  if (queue_.window() != ahead_window_ || opened_ < cur) {  // a new window, or the chains fell behind
+    ahead_window_ = queue_.window();
+    opened_ = cur;
+    chain_.fill(-1);
+    seen_ = partners_done_ = far_done_ = 0;
+  }
+  // Stage one: a step along each chain; a particle found has its own records asked for.
+  const std::int32_t last = std::min(cur + ahead_.open, queue_.buckets() - 1);
+  for (int c = 0; c < kChains; ++c) {
+    std::int32_t p = chain_[c];
+    if (p >= 0) {
+      if (chain_bucket_[c] <= cur) {
+        p = -1;  // overtaken: p may be in the heap now, its link a heap position
+      } else if (seen_ - far_done_ < kAheadRing) {
+        ring_[seen_++ % kAheadRing] = Ahead{p, chain_bucket_[c], -1};
+        __builtin_prefetch(&flight_[p]);
+        __builtin_prefetch(&near_.sphere[p]);
+        near_.prefetch(p);
+        queue_.prefetch_key(p);
+        p = queue_.next_in(p);
+      } else {
+        continue;  // the ring is full: wait
+      }
+    }
+    while (p < 0 && opened_ < last) {
+      p = queue_.first_in(++opened_);
+      chain_bucket_[c] = opened_;
+    }
+    if (p >= 0) queue_.prefetch(p);
+    chain_[c] = p;
+  }
+  // Stage two: the particle's event and list are in cache; ask for its partner's and its list's
+  // records; for a renewal, the lists it leaves, its cell and the cells about where it will be.
+  while (partners_done_ != seen_) {
+    Ahead& a = ring_[partners_done_ % kAheadRing];
+    if (a.bucket > cur + ahead_.partners) break;
+    ++partners_done_;
+    if (a.bucket < cur) continue;  // its event is past
+    const int p = a.particle;
+    fetch_by_id(p);
+    const Event& e = queue_.event(p);
+    if (e.kind == EventKind::Pair) {
+      for (const std::int32_t entry : near_.of(p)) __builtin_prefetch(&flight_[Near::partner(entry)]);
+      const int j = e.partner;
+      __builtin_prefetch(&flight_[j]);
+      __builtin_prefetch(&near_.sphere[j]);
+      near_.prefetch(j);
+      queue_.prefetch(j);
+      queue_.prefetch_key(j);
+    } else if (e.kind == EventKind::Renew && e.time < kNever) {  // (a grain at rest never leaves)
+      for (const std::int32_t entry : near_.of(p)) near_.prefetch(Near::partner(entry));
+      const Flight& f = flight_[p];
+      a.cell = cells_.locate(f.r + f.v * (e.time - f.t));
+      cells_.for_cells_about(a.cell, [&](int c) { cells_.prefetch_cell(c); });
+      cells_.prefetch_cell_of(p);
+    } else {
+      for (const std::int32_t entry : near_.of(p)) __builtin_prefetch(&flight_[Near::partner(entry)]);
+    }
+  }
+  // Stage three: the partner's list, unless the event is stale (then only p predicts again); for a
+  // renewal, the spheres of the cells about, and its cell's members.
+  while (far_done_ != partners_done_) {
+    const Ahead a = ring_[far_done_ % kAheadRing];
+    if (a.bucket > cur + ahead_.far) break;
+    ++far_done_;
+    if (a.bucket < cur) continue;
+    const Event& e = queue_.event(a.particle);
+    if (e.kind == EventKind::Pair) {
+      if (flight_[e.partner].counter != e.partner_counter) continue;
+      fetch_by_id(e.partner);
+      for (const std::int32_t entry : near_.of(e.partner)) __builtin_prefetch(&flight_[Near::partner(entry)]);
+    } else if (e.kind == EventKind::Renew && a.cell >= 0) {
+      cells_.for_cells_about(a.cell, [&](int c) {
+        for (const std::int32_t j : cells_.members(c)) __builtin_prefetch(&near_.sphere[j]);
+      });
+      if (const int c = cells_.cell_of(a.particle); c >= 0) cells_.prefetch_cell(c);
+    }
+  }
 }
 
 template <class Rule, class Observers, class Images>

@@ -50,6 +50,25 @@ class EventQueue {
   // particles' tie keys are `keys`, or their indices when it is empty.
   void rebuild(std::vector<Event> events, std::vector<std::int32_t> keys = {});
   std::int32_t key(int i) const { return key_[i]; }
+
+  // A view of what comes next, for fetching records before their events
+  // (the engine's look-ahead); it reads the layout and changes nothing. The
+  // bucket sorted in the heap now (at or before top()'s event, -1 before
+  // the first top()), the number of buckets, and the window's generation:
+  // a new window lays every event out again. A bucket's first particle, or
+  // -1; the particle after i in its bucket, or -1 (for a particle in the
+  // heap, its heap position: a wrong guess, never a wrong index).
+  std::int32_t current_bucket() const { return cur_; }
+  std::int32_t buckets() const { return buckets_; }
+  std::uint32_t window() const { return window_; }
+  std::int32_t first_in(std::int32_t b) const { return head_[b]; }
+  std::int32_t next_in(int i) const { return link_[i].next; }
+  // Asks for i's event and link (the lines the look-ahead reads next) and its key.
+  void prefetch(int i) const {
+    __builtin_prefetch(&events_[i]);
+    __builtin_prefetch(&link_[i]);
+  }
+  void prefetch_key(int i) const { __builtin_prefetch(&key_[i]); }
   // Memory of the queue's arrays.
   std::size_t bytes() const;
 
@@ -105,6 +124,7 @@ class EventQueue {
   mutable std::int32_t cur_ = -1;
   mutable double base_ = 0, inv_width_ = 1;
   mutable bool idle_ = false;  // nothing but kNever: settle() has nothing to do until a set()
+  mutable std::uint32_t window_ = 0;  // bumped at every clear_window()
 };
 
 }  // namespace granular

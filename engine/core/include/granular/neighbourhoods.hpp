@@ -60,6 +60,8 @@ class Neighbourhoods {
     const std::int32_t* first = b[0] <= kInline ? b + 1 : chunk(b[1]);
     return {first, static_cast<std::size_t>(b[0])};
   }
+  // Asks for i's list line (the look-ahead's: the entries of a spilled list are not fetched).
+  void prefetch(int i) const { __builtin_prefetch(line(i)); }
   // Makes i and j neighbours of each other, i seeing j through `image`.
   void link(int i, int j, int image) {
     push(i, Near::pack(j, image));
