@@ -92,7 +92,7 @@ def test_editing_one_scene_reruns_only_that_run(ci_run):
         assert jobs, p.stdout[-3000:]
         per_run = [(r, o) for r, o in jobs
                    if r not in ("all", "figure", "report", "fidelity_collect", "fidelity_figures", "inside_gap",
-                                "rheology_collect", "rheology")]
+                                "rheology_collect", "rheology", "scan", "scan_figures")]
         assert {r for r, _ in per_run} >= {"initialise", "shear", "measure_gr", "spectra", "calibrated_scene"}
         # Run C's own jobs, its other seeds', the fidelity study's runs derived from it, and its calibrated twin's.
         own = re.compile(r"/ci(-calibrated)?/(C/|C~s\d+/|seeds/C~s\d+\.json|scenes/C\.json|"
