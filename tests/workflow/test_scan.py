@@ -12,7 +12,10 @@ from granular_workflow import claims
 @pytest.fixture(scope="module")
 def scan(ci_run):
     d = ci_run.profile_dir
-    return {"rows": list(csv.DictReader(open(d / "scan.csv"))), "windows": json.load(open(d / "windows.json")),
+    holds = json.load(open(d / "windows.json"))
+    details = json.load(open(d / "scan.json"))
+    assert holds == {c: w["holds"] for c, w in details.items()}  # windows.json: each claim's [lo, hi] list
+    return {"rows": list(csv.DictReader(open(d / "scan.csv"))), "windows": details,
             "states": list(csv.DictReader(open(d / "states.csv"))), "dir": d}
 
 

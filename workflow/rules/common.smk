@@ -402,7 +402,7 @@ def scan_targets(profile):
     name = scan_name(profile)
     if not name or name not in STUDY_FILES:
         return []
-    return [f"{RES}/{profile}/scan.csv", f"{RES}/{profile}/windows.json",
+    return [f"{RES}/{profile}/scan.csv", f"{RES}/{profile}/windows.json", f"{RES}/{profile}/scan.json",
             f"{RES}/{profile}/figures/scan_map.png", f"{RES}/{profile}/figures/states.png"]
 
 # ---- the fidelity study: the functions of rules/fidelity.smk

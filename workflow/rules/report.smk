@@ -34,7 +34,7 @@ rule report:
                           if all_extra_seeds(wc.profile) else ""),
         twin=lambda wc: twin_flags(wc.profile),
         movie=lambda wc: f"--movie-run {REPORT_MOVIE_RUN}" if report_movies(wc.profile) else "",
-        scan=lambda wc: f"--scan {RES}/{wc.profile}/windows.json" if scan_targets(wc.profile) else "",
+        scan=lambda wc: f"--scan {RES}/{wc.profile}/scan.json" if scan_targets(wc.profile) else "",
     shell:
         f"MPLBACKEND=Agg {PY} {{input.script}} --profile {{wildcards.profile}} --description {{params.description}} "
         "--root {params.root} "

@@ -12,7 +12,7 @@
 #   results/<profile>/studies/<name>/summary.csv        one row a point and seed
 #   results/<profile>/studies/<name>/figures/<m>.png    each plotted measure against each varied key
 #   results/<profile>/studies/<name>/study.html         the page
-#   results/<profile>/{scan.csv,windows.json,states.csv}, figures/{scan_map,states}.png   the scan's verdicts
+#   results/<profile>/{scan.csv,windows.json,scan.json,states.csv}, figures/{scan_map,states}.png: the scan
 
 from scripts.granular_workflow import study_file  # noqa: E402
 
@@ -116,6 +116,7 @@ rule scan:
     output:
         table=f"{RES}/{{profile}}/scan.csv",
         windows=f"{RES}/{{profile}}/windows.json",
+        details=f"{RES}/{{profile}}/scan.json",
         states=f"{RES}/{{profile}}/states.csv",
     params:
         points=lambda wc: shlex.quote(json.dumps(study_manifest(scan_name(wc.profile)))),
@@ -124,14 +125,15 @@ rule scan:
         f"{RES}/{{profile}}/logs/scan.log",
     shell:
         f"{PY} {{input.script}} --points {{params.points}} --calibration {{input.calibration}} "
-        "--scenes {params.scenes} --table {output.table} --windows {output.windows} --states {output.states} "
+        "--scenes {params.scenes} --table {output.table} --windows {output.windows} --details {output.details} "
+        "--states {output.states} "
         "> {log} 2>&1"
 
 
 rule scan_figures:
     input:
         table=f"{RES}/{{profile}}/scan.csv",
-        windows=f"{RES}/{{profile}}/windows.json",
+        details=f"{RES}/{{profile}}/scan.json",
         states=f"{RES}/{{profile}}/states.csv",
         script=f"{SCRIPTS}/scan_figures.py",
         code=code("scan_figures.py"),
@@ -141,5 +143,5 @@ rule scan_figures:
     log:
         f"{RES}/{{profile}}/logs/scan_figures.log",
     shell:
-        f"MPLBACKEND=Agg {PY} {{input.script}} --windows {{input.windows}} --states {{input.states}} "
+        f"MPLBACKEND=Agg {PY} {{input.script}} --details {{input.details}} --states {{input.states}} "
         "--scan-map {output.scan_map} --states-png {output.states} > {log} 2>&1"

@@ -235,7 +235,7 @@ def main():
     ap.add_argument("--twin-seeds", nargs="*", type=int, default=[], help="the twin's extra seeds")
     ap.add_argument("--ci-scenes", default=os.path.join(HERE, "..", "..", "config", "scenes", "ci"))
     ap.add_argument("--movie-run", default=None, help="the run whose movie.mp4 stands after Fig 9 (E)")
-    ap.add_argument("--scan", default=None, help="results/<profile>/windows.json: where each claim holds, the scan")
+    ap.add_argument("--scan", default=None, help="results/<profile>/scan.json: where each claim holds, the scan")
     ap.add_argument("--out", required=True)
     ap.add_argument("--markdown", default=None,
                     help="calibrated.md: the claims as stated and calibrated (docs/FIDELITY.md's generated part)")

@@ -3,7 +3,7 @@
 claim along the scan"). A map of the model, not a verdict: the report's three columns stay the evidence.
 
     scan.py --points JSON --calibration calibration.json --scenes DIR --table scan.csv --windows windows.json \
-        --states states.csv
+        --details scan.json --states states.csv
 
 JSON: the scan study's points ({point: {"dir", "run_h5", "run", "values", "seed", "reuses"}}, the rules
 write it). Each claim of claims.yaml is measured at every point of its run with the report's own
@@ -14,9 +14,10 @@ way. A claim that pairs two runs (D over C, E against C, G over E) pairs the poi
 the same phi and seed, and is not judged where the other has no point.
 
 scan.csv, one row a claim, point and seed: claim, run, phi, seed, value, error, verdict, point.
-windows.json: for each claim, `holds`: the stretches [lo, hi] of its run's grid where it agrees at
-every seed (empty where it agrees nowhere), `verdicts`: {phi: the verdict across seeds}, `P_star`:
-{phi: the mean P* of the claim's run there}, and the run's `stated` and `calibrated` phi.
+windows.json: for each claim, the stretches [lo, hi] of its run's grid where it agrees at every seed
+(empty where it agrees nowhere). scan.json: for each claim, those (`holds`), `verdicts`: {phi: the
+verdict across seeds}, `P_star`: {phi: the mean P* of the claim's run there}, and the run's `stated`
+and `calibrated` phi.
 states.csv, one row a point and seed: its state from c(z), the crystalline fraction of the gap's
 bottom, middle and top thirds (c_bottom, c_middle, c_top): fluid (no third above 0.4), a crystal at
 one wall, at both walls, or across the gap (the middle third too); and its mean P*.
@@ -118,6 +119,7 @@ def main():
     ap.add_argument("--scenes", required=True)
     ap.add_argument("--table", required=True)
     ap.add_argument("--windows", required=True)
+    ap.add_argument("--details", required=True)
     ap.add_argument("--states", required=True)
     a = ap.parse_args()
     points = json.loads(a.points)
@@ -158,10 +160,11 @@ def main():
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) and np.isfinite(v) else "" if isinstance(v, float)
                             else v) for k, v in r.items()})
     os.replace(tmp, a.table)
-    tmp = f"{a.windows}.tmp-{os.getpid()}"
-    with open(tmp, "w") as f:
-        json.dump(windows, f, indent=1)
-    os.replace(tmp, a.windows)
+    for path, data in ((a.windows, {c: w["holds"] for c, w in windows.items()}), (a.details, windows)):
+        tmp = f"{path}.tmp-{os.getpid()}"
+        with open(tmp, "w") as f:
+            json.dump(data, f, indent=1)
+        os.replace(tmp, path)
     tmp = f"{a.states}.tmp-{os.getpid()}"
     with open(tmp, "w", newline="") as f:
         w = csv.writer(f)

@@ -7,7 +7,7 @@
 - states.png: a row per run, its points along phi coloured by the state c(z) shows (fluid, a crystal
   at one wall, at both walls, across the gap), each labelled with its mean P* over the seeds.
 
-    scan_figures.py --windows windows.json --states states.csv --scan-map scan_map.png --states-png states.png
+    scan_figures.py --details scan.json --states states.csv --scan-map scan_map.png --states-png states.png
 """
 
 import argparse
@@ -100,12 +100,12 @@ def states(rows, path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--windows", required=True)
+    ap.add_argument("--details", required=True)
     ap.add_argument("--states", required=True)
     ap.add_argument("--scan-map", required=True)
     ap.add_argument("--states-png", required=True)
     a = ap.parse_args()
-    with open(a.windows) as f:
+    with open(a.details) as f:
         windows = json.load(f)
     with open(a.states) as f:
         rows = [r for r in csv.DictReader(f)]

@@ -20,7 +20,7 @@
   fidelity        the fidelity study's points
   fidelity_report the fidelity study's findings, for the pages
   calibration     the calibration's points and the fit of each run's solid fraction
-  scan_findings   what the scan found (windows.json): where each claim holds, for the pages
+  scan_findings   what the scan found (scan.json): where each claim holds, for the pages
   tradeoff        the speed-against-accuracy sweep: its points, scenes and findings (with their
                   decisions: resolved or not, how many sigma, shapes that differ)
 """

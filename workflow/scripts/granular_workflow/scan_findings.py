@@ -1,4 +1,4 @@
-"""What the scan found (windows.json, scan.py), for the pages: per claim, where along the solid fraction
+"""What the scan found (scan.json, scan.py), for the pages: per claim, where along the solid fraction
 it holds and the run's mean P* there beside the paper's."""
 
 import json
