@@ -13,11 +13,7 @@ STUDY_NEEDS_ORDER["calibration"] = {}
 for _profile, _spec in config.get("calibration", {}).items():
     if _profile != base_profile(PROFILE) and not os.path.isdir(scene_dir(_profile)):
         continue  # another profile's, its scenes not at hand here
-    _bases = {}
-    for _run in RUNS:
-        if os.path.exists(scene_file(_profile, _run)):
-            with open(scene_file(_profile, _run)) as _f:
-                _bases[_run] = json.load(_f)
+    _bases = profile_bases(_profile)
     try:
         CALIBRATION[_profile] = cpts.points(_spec, _bases)
     except cpts.CalibrationError as e:

@@ -303,7 +303,7 @@ def _summary_inputs(wc):
 
 
 # ---- a study in one file: the functions of rules/studies.smk
-def _profile_bases(profile):
+def profile_bases(profile):
     """{run: scene} of a profile's scenes at hand."""
     if profile not in PROFILES:
         return None
@@ -340,7 +340,7 @@ def load_study_file(study):
     its points registered in STUDIES, each point's folder its own or that of the fidelity or
     calibration point that is the same run (study_dirs, once share_runs ran)."""
     path = study if study.endswith((".yaml", ".yml")) else os.path.join(ROOT, "config", "studies", f"{study}.yaml")
-    study = study_file.load(os.path.abspath(path), ROOT, _profile_bases)
+    study = study_file.load(os.path.abspath(path), ROOT, profile_bases)
     name = study.name
     study.file = os.path.abspath(path)
     STUDIES[f"studies/{name}"] = {study.profile: study.points}

@@ -19,11 +19,7 @@ for _profile, _spec in config.get("fidelity", {}).items():
         _config_error(f"fidelity.{_profile}: not one of the profiles defined under 'profiles'")
     if _profile != PROFILE and not os.path.isdir(scene_dir(_profile)):  # another profile's, not at hand here
         continue
-    _bases = {}
-    for _run in RUNS:
-        if os.path.exists(scene_file(_profile, _run)):
-            with open(scene_file(_profile, _run)) as _f:
-                _bases[_run] = json.load(_f)
+    _bases = profile_bases(_profile)
     try:
         FIDELITY[_profile] = fpts.points(_spec, _bases)
     except fpts.FidelityError as e:

@@ -37,20 +37,6 @@ from granular_workflow import claims, gap_profile, stage_files, studies
 SOLID_FRACTION = "/grains/solid_fraction"
 
 
-class ScanData(claims.Data):
-    """The points at one (phi, seed) as the runs' data: claim measures read run X's point there."""
-
-    def __init__(self, by_run):
-        super().__init__("")
-        self.by_run = by_run  # run -> (folder, run.h5)
-
-    def path(self, run, stage):
-        if run not in self.by_run:
-            return os.path.join("/nonexistent", run, f"{stage}.h5")
-        folder, run_h5 = self.by_run[run]
-        return run_h5 if stage == "run" else os.path.join(folder, f"{stage}.h5")
-
-
 def across(verdicts):
     """The verdict across seeds, by the report's rule (claims.across_seeds): one word where every
     measured seed gives it, else seed-dependent."""
@@ -128,12 +114,13 @@ def main():
     at = defaultdict(dict)  # (phi, seed) -> run -> (folder, run.h5)
     for info in points.values():
         at[(info["values"][SOLID_FRACTION], info["seed"])][info["run"]] = (info["dir"], info["run_h5"])
+    point_pstar = {p: mean_pstar(info) for p, info in points.items()}
     pstar = defaultdict(list)  # (run, phi) -> mean P* of each seed
-    for info in points.values():
-        pstar[(info["run"], info["values"][SOLID_FRACTION])].append(mean_pstar(info))
+    for p, info in points.items():
+        pstar[(info["run"], info["values"][SOLID_FRACTION])].append(point_pstar[p])
     rows = []
     for (phi, seed), by_run in sorted(at.items()):
-        data = ScanData(by_run)
+        data = claims.PointData(by_run)
         here = [c for c in claims.all_claims() if c["run"] in by_run]
         for r in claims.claims_table(data, here):
             rows.append({"claim": r["id"], "run": r["run"], "phi": phi, "seed": seed, "value": r["ours"],
@@ -172,7 +159,7 @@ def main():
         for p, info in sorted(points.items()):
             word, thirds = state(info)
             w.writerow([info["run"], info["values"][SOLID_FRACTION], info["seed"], word or "",
-                        *(f"{t:.4g}" for t in thirds), f"{mean_pstar(info):.6g}", p])
+                        *(f"{t:.4g}" for t in thirds), f"{point_pstar[p]:.6g}", p])
     os.replace(tmp, a.states)
     held = sum(bool(w["holds"]) for w in windows.values())
     print(f"scan: {len(rows)} rows; {held} of {len(windows)} claims hold somewhere on the grid", file=sys.stderr)

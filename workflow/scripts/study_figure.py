@@ -18,13 +18,6 @@ from granular_workflow import figure_style, study_file
 import matplotlib.pyplot as plt  # noqa: E402 (figure_style chose the backend)
 
 
-def _number(x):
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return float("nan")
-
-
 def moving_keys(spec, rows):
     names = [study_file.key_name(k) for k in study_file.all_vary(spec)]
     moving = [k for k in names if len({r[k] for r in rows}) > 1]
@@ -38,12 +31,12 @@ def panel(ax, rows, key, others, measure):
     for r in rows:
         groups[tuple(r[o] for o in others)].append(r)
     for label, rs in groups.items():
-        xs = sorted({r[key] for r in rs}, key=lambda v: (_number(v), v))
-        numeric = all(v != "" and _number(v) == _number(v) for v in xs)
-        pos = {v: (_number(v) if numeric else i) for i, v in enumerate(xs)}
+        xs = sorted({r[key] for r in rs}, key=lambda v: (study_file.number(v), v))
+        numeric = all(v != "" and study_file.number(v) == study_file.number(v) for v in xs)
+        pos = {v: (study_file.number(v) if numeric else i) for i, v in enumerate(xs)}
         means, los, his = [], [], []
         for v in xs:
-            ys = [_number(r.get(measure)) for r in rs if r[key] == v]
+            ys = [study_file.number(r.get(measure)) for r in rs if r[key] == v]
             ys = [y for y in ys if y == y]
             ax.plot([pos[v]] * len(ys), ys, ".", color="0.55", ms=4)
             means.append(sum(ys) / len(ys) if ys else float("nan"))

@@ -18,13 +18,6 @@ from granular_workflow import study_file, templates
 from granular_workflow.formatting import fmt
 
 
-def _number(x):
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return float("nan")
-
-
 def table(spec, rows):
     """One row a point: its varied values, then each plotted measure as mean (min to max) over seeds."""
     keys = [study_file.key_name(k) for k in study_file.all_vary(spec)]
@@ -37,7 +30,7 @@ def table(spec, rows):
     for point, rs in by_point.items():
         cells = [rs[0][k] for k in keys]
         for m in measures:
-            ys = [_number(r.get(m)) for r in rs]
+            ys = [study_file.number(r.get(m)) for r in rs]
             ys = [y for y in ys if y == y]
             cells.append(f"{fmt(sum(ys) / len(ys))} ({fmt(min(ys))} to {fmt(max(ys))})" if ys else "-")
         out.append(cells)

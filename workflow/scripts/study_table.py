@@ -28,18 +28,6 @@ SKIP = {"name", "collision", "histograms", "window", "kind"}
 CROSS_RUN = {"drop_ratio_D_C", "g_ratio_2.8", "g_ratio_3.5", "fluct_ratio_G_E"}  # measures that pair two runs
 
 
-class PointData(claims.Data):
-    """One point's files as every run's data: a claim's measure reads the point's own (its run.h5 may
-    be another study's, the same run)."""
-
-    def __init__(self, folder, run_h5):
-        super().__init__(folder)
-        self.run_h5 = run_h5
-
-    def path(self, run, stage):
-        return self.run_h5 if stage == "run" else os.path.join(self.root, f"{stage}.h5")
-
-
 def flat(summary):
     """The summary's numbers as columns: P_star.mean -> P_star, P_star.error -> P_star_error."""
     out = {}
@@ -75,7 +63,7 @@ def row(point, info, keys, base_claims):
          **{study_file.key_name(k): info["values"].get(k) for k in keys}, "reuses": info["reuses"] or ""}
     r.update(flat(studies.finite(s)))
     r["skewness"], r["skewness_error"] = skewness(run_h5, s["window"])
-    data = PointData(d, run_h5)
+    data = claims.PointData({info["run"]: (d, run_h5)})
     for c in base_claims:
         extra = {"band": c["band"]} if "band" in c else {}
         try:

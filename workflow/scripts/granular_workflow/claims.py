@@ -76,6 +76,22 @@ class Data:
 # ---------------------------------------------------------------- measures
 # Each returns (value, standard error or NaN, note).
 
+class PointData(Data):
+    """Study points as the runs' data: run -> (the point's folder, its run.h5, which may be another
+    study's point's, the same run); a run with no point here has no files."""
+
+    def __init__(self, by_run):
+        super().__init__("")
+        self.by_run = by_run
+
+    def path(self, run, stage):
+        folder, run_h5 = self.by_run[run]
+        return run_h5 if stage == "run" else os.path.join(folder, f"{stage}.h5")
+
+    def get(self, run, stage):
+        return super().get(run, stage) if run in self.by_run else None
+
+
 def window_series(d, run):
     """P* of the wall and window the spectra stage used (the scene's analysis.spectra.window)."""
     s = d.need(run, "spectra")

@@ -205,6 +205,14 @@ def load(path, root, bases, name=None):
                  plot=spec.get("plot", DEFAULT_PLOT), spec=spec)
 
 
+def number(cell):
+    """A summary.csv cell as a number: NaN where it holds none."""
+    try:
+        return float(cell)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
 def all_vary(spec):
     """Every varied pointer and its values, of the study or of all its groups (a group's last)."""
     out = dict(spec.get("vary", {}))
