@@ -90,3 +90,21 @@ def test_rheology_has_every_run_seed_and_point(ci_run):
             assert float(r["I_nominal"]) == pytest.approx(1 / math.sqrt(float(r["P_star"])), rel=1e-4)
     le = [r for r in rows if r["kind"] == "lees-edwards"]
     assert le and all(float(r["mu"]) > 0 for r in le)
+
+
+def test_the_rheology_fit_recovers_a_law_and_says_when_it_cannot():
+    """Points on the mu(I) law over I from 1e-3 to 10 give back its three parameters; points that
+    never reach a plateau (I << I_0: the law is a straight line there) give the straight line, not
+    mu_2 and I_0 at the bounds of the search."""
+    import rheology
+
+    law = {"mu_s": 0.25, "mu_2": 0.7, "I_0": 0.3}
+    I = np.logspace(-3, 1, 30)
+    rows = [{"I": i, "mu": m} for i, m in zip(I, rheology.mu_of_I(I, **law))]
+    fitted = rheology.fit(rows)
+    assert set(fitted) == set(law)
+    for k, v in law.items():
+        assert fitted[k] == pytest.approx(v, rel=0.02), (k, fitted)
+    I = np.linspace(0.01, 0.6, 20)
+    rows = [{"I": i, "mu": 0.21 + 0.22 * i} for i in I]
+    assert rheology.fit(rows) == pytest.approx({"mu_s": 0.21, "slope": 0.22})

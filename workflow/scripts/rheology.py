@@ -3,7 +3,8 @@
 the inertial number I = gamma_dot d / sqrt(P / rho_p) (bulk shear rate), every run and study point
 of rheology.csv; between walls filled, Lees-Edwards open, one marker a collision law. References:
 the mu(I) law of Jop, Forterre & Pouliquen (2006, glass beads) and the frictionless 3D values of
-Peyneau & Roux (2008); the fit of the same law to our points describes this model, it is no evidence.
+Peyneau & Roux (2008); the same law fitted to each collision law's points (over its own range of I,
+a straight line where they show no plateau) describes this model, it is no evidence.
 
 Inputs: rheology.csv (rheology.py --in RHEOLOGY.csv --png OUT.png --pdf OUT.pdf)"""
 
@@ -25,8 +26,14 @@ def mu_of_I(I, mu_s, mu_2, I_0):
     return mu_s + (mu_2 - mu_s) / (I_0 / np.asarray(I) + 1)
 
 
+BOUNDS = ([0, 0, 1e-4], [2, 5, 100])  # mu_s, mu_2, I_0
+FIT_LEAST = 8  # points a collision law needs for a fit of its own
+
+
 def fit(rows):
-    """mu_s, mu_2, I_0 of the law fitted to the points with a finite mu and I, or None."""
+    """The law fitted to the points with a finite mu and I > 0: {mu_s, mu_2, I_0}; or, where the points
+    do not saturate (a parameter ends at its bound: over I << I_0 the law is mu_s + (mu_2 - mu_s) I / I_0,
+    and only that slope is resolved), the straight line {mu_s, slope}; None with fewer than 4 points."""
     from scipy.optimize import curve_fit
 
     I = np.array([r["I"] for r in rows])
@@ -35,10 +42,24 @@ def fit(rows):
     if ok.sum() < 4:
         return None
     try:
-        p, _ = curve_fit(mu_of_I, I[ok], mu[ok], p0=(0.1, 0.6, 0.3), bounds=([0, 0, 1e-4], [2, 5, 100]))
+        p, _ = curve_fit(mu_of_I, I[ok], mu[ok], p0=(0.1, 0.6, 0.3), bounds=BOUNDS)
     except (RuntimeError, ValueError):
-        return None
-    return dict(zip(("mu_s", "mu_2", "I_0"), p))
+        p = None
+    lo, hi = np.array(BOUNDS[0]), np.array(BOUNDS[1])
+    if p is not None and np.all((p - lo) > 1e-3 * (hi - lo)) and np.all((hi - p) > 1e-3 * (hi - lo)):
+        return dict(zip(("mu_s", "mu_2", "I_0"), p))
+    slope, mu_s = np.polyfit(I[ok], mu[ok], 1)
+    return {"mu_s": float(mu_s), "slope": float(slope)}
+
+
+def fit_curve(I, law):
+    return mu_of_I(I, **law) if "I_0" in law else law["mu_s"] + law["slope"] * np.asarray(I)
+
+
+def fit_label(name, law, I_max):
+    if "I_0" in law:
+        return "{}: mu_s {mu_s:.2f}, mu_2 {mu_2:.2f}, I_0 {I_0:.2g}".format(name, **law)
+    return f"{name}: {law['mu_s']:.2f} + {law['slope']:.2f} I (no plateau up to I {I_max:.2g})"
 
 
 def plot(axes, rows):
@@ -61,10 +82,15 @@ def plot(axes, rows):
     ax_mu.plot(I, mu_of_I(I, **JOP), "k-", lw=1, label="Jop et al. 2006 (glass beads)")
     ax_mu.axhline(FRICTIONLESS["mu_s"], color="k", ls=":", lw=0.8, label="frictionless, I -> 0 (Peyneau & Roux 2008)")
     ax_phi.axhline(FRICTIONLESS["phi_c"], color="k", ls=":", lw=0.8, label="frictionless phi_c (Peyneau & Roux 2008)")
-    ours = fit(rows)
-    if ours:
-        ax_mu.plot(I, mu_of_I(I, **ours), color="tab:purple", ls="--", lw=1,
-                   label="this model, fitted: mu_s {mu_s:.2f}, mu_2 {mu_2:.2f}, I_0 {I_0:.2g}".format(**ours))
+    # One fit a collision law with enough points (a frictional law's mu(I) is not a frictionless one's).
+    for k, law in enumerate(laws):
+        mine = [r for r in rows if r["law"] == law and np.isfinite(r["I"]) and r["I"] > 0 and np.isfinite(r["mu"])]
+        ours = fit(mine) if len(mine) >= FIT_LEAST else None
+        if ours:
+            I_law = np.logspace(math.log10(min(r["I"] for r in mine)), math.log10(max(r["I"] for r in mine)), 100)
+            ax_mu.plot(I_law, fit_curve(I_law, ours), color="tab:purple", lw=1,
+                       ls=["--", "-.", ":", (0, (5, 1, 1, 1, 1, 1))][k % 4],
+                       label=fit_label(f"fit, {law}", ours, max(r["I"] for r in mine)))
     for ax in axes:
         ax.set_xscale("log")
         ax.set_xlabel("I (bulk shear rate)")
@@ -80,7 +106,7 @@ def plot(axes, rows):
     ax_phi.legend(loc="lower left", frameon=False, fontsize=7)
     n_wall = sum(r["kind"] == "couette" for r in rows)
     return (f"{n_wall} points between walls, {len(rows) - n_wall} under Lees-Edwards (rheology.csv); "
-            "the dashed fit describes this model's points and is not evidence")
+            "the purple fits describe this model's points, one a collision law, and are not evidence")
 
 
 def main(argv=None):
