@@ -1,6 +1,9 @@
 #pragma once
 // Shared helpers of the GoogleTest suites: scenes from inline JSON, packed
 // worlds, and running an engine for a number of collisions.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -25,12 +28,59 @@ inline Scene periodic_scene(int n, double phi, double e = 1.0, nlohmann::json co
   return scene_from_json(j, "<test>");
 }
 
+// Smooth spheres (e 0.9) in Lees-Edwards shear at phi 0.45, 1200 grains: every few events a new
+// epoch relinks the boundary layers.
+inline Scene lees_edwards_scene() {
+  nlohmann::json j = {{"name", "le"},
+                      {"seed", 3},
+                      {"geometry", {{"kind", "lees-edwards"}, {"box", {1.0, 1.0, 1.0}}, {"shear_rate", 2.0}}},
+                      {"grains", {{"count", 1200}, {"solid_fraction", 0.45}}},
+                      {"collision", {{"restitution", 0.9}}},
+                      {"initialise", {{"temperature", 1e-3}}},
+                      {"run", {{"end", {{"t_star", 10}}}}}};
+  return scene_from_json(j, "<test>");
+}
+
 // A random packing at the scene's solid fraction with thermal velocities.
 inline World packed_world(const Scene& scene) {
   World w = make_world(scene);
   compress(scene, w);
   thermalise(scene, w);
   return w;
+}
+
+// Every entry of every list, by id, sorted: the lists as sets.
+inline std::vector<std::pair<int, std::int32_t>> list_entries(const Neighbourhoods& near, int n) {
+  std::vector<std::pair<int, std::int32_t>> all;
+  for (int i = 0; i < n; ++i)
+    for (const std::int32_t e : near.of(i)) all.emplace_back(i, e);
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+// Two engines (and their states) that ran the same scene the same way, exactly: the same operations
+// on the same numbers in the same order give the same counts, state, events and lists, to the bit.
+template <class E>
+void expect_same_run(const E& a, const E& b, const State& sa, const State& sb) {
+  EXPECT_EQ(a.stats.events, b.stats.events);
+  EXPECT_EQ(a.stats.collisions, b.stats.collisions);
+  EXPECT_EQ(a.stats.stale, b.stats.stale);
+  EXPECT_EQ(a.now(), b.now());
+  EXPECT_TRUE(sa.r == sb.r);
+  EXPECT_TRUE(sa.v == sb.v);
+  EXPECT_TRUE(sa.w == sb.w);
+  EXPECT_TRUE(sa.t == sb.t);
+  EXPECT_TRUE(sa.image == sb.image);
+  EXPECT_EQ(sa.counter, sb.counter);
+  EXPECT_TRUE(sa.last_collision == sb.last_collision);
+  const std::vector<Event> ea = a.events(), eb = b.events();
+  ASSERT_EQ(ea.size(), eb.size());
+  for (std::size_t i = 0; i < ea.size(); ++i) {
+    EXPECT_EQ(ea[i].time, eb[i].time) << i;
+    EXPECT_EQ(ea[i].partner, eb[i].partner) << i;
+    EXPECT_EQ(ea[i].kind, eb[i].kind) << i;
+  }
+  EXPECT_EQ(list_entries(a.neighbourhoods(), sa.size()), list_entries(b.neighbourhoods(), sb.size()));
 }
 
 inline double kinetic_energy(const State& s) {

@@ -12,24 +12,15 @@ using namespace granular::testing;
 
 namespace {
 
+// The same engine and state with the look-ahead at its default distances and off, each run to
+// `collisions` from time 0.
 template <class E>
-void expect_same_with_look_ahead(const E& a, const E& b, const State& sa, const State& sb) {
-  EXPECT_EQ(a.stats.events, b.stats.events);
-  EXPECT_EQ(a.stats.collisions, b.stats.collisions);
-  EXPECT_EQ(a.stats.stale, b.stats.stale);
-  EXPECT_EQ(a.now(), b.now());
-  EXPECT_TRUE(sa.r == sb.r);
-  EXPECT_TRUE(sa.v == sb.v);
-  EXPECT_TRUE(sa.w == sb.w);
-  EXPECT_TRUE(sa.t == sb.t);
-  EXPECT_TRUE(sa.image == sb.image);
-  EXPECT_EQ(sa.counter, sb.counter);
-  EXPECT_TRUE(sa.last_collision == sb.last_collision);
-  const std::vector<Event> ea = a.events(), eb = b.events();
-  ASSERT_EQ(ea.size(), eb.size());
-  for (std::size_t i = 0; i < ea.size(); ++i) {
-    EXPECT_EQ(ea[i].time, eb[i].time) << i;
-    EXPECT_EQ(ea[i].partner, eb[i].partner) << i;
+void run_on_and_off(E& on, E& off, std::uint64_t collisions) {
+  on.set_look_ahead(kLookAhead);
+  off.set_look_ahead({});
+  for (E* e : {&on, &off}) {
+    e->start(0.0);
+    e->run(kNever, collisions, ~0ull);
   }
 }
 
@@ -68,33 +59,21 @@ TEST(LookAhead, RoughGasEndsBitIdenticalWithoutIt) {
       off.rescale(1.5);
       off.run(kNever, 120000, ~0ull);
     }
-    expect_same_with_look_ahead(on, off, w.state, off_world.state);
+    expect_same_run(on, off, w.state, off_world.state);
     EXPECT_EQ(on.observers.get<Dissipation>().sum, off.observers.get<Dissipation>().sum);
   }
 }
 
 TEST(LookAhead, ShearFlowEndsBitIdenticalWithoutIt) {
-  nlohmann::json j = {{"name", "le"},
-                      {"seed", 3},
-                      {"geometry", {{"kind", "lees-edwards"}, {"box", {1.0, 1.0, 1.0}}, {"shear_rate", 2.0}}},
-                      {"grains", {{"count", 1200}, {"solid_fraction", 0.45}}},
-                      {"collision", {{"restitution", 0.9}}},
-                      {"initialise", {{"temperature", 1e-3}}},
-                      {"run", {{"end", {{"t_star", 10}}}}}};
-  const Scene scene = scene_from_json(j, "<test>");
+  const Scene scene = lees_edwards_scene();
   const World packed = packed_world(scene);
   World a = packed, b = packed;
   using Sliding = Engine<Smooth<ConstantRestitution>, ObserverSet<Counts, VirialTensor>, SlidingImages>;
   Sliding on(a.geometry, a.state, {{0.9}});
   Sliding off(b.geometry, b.state, {{0.9}});
-  on.set_look_ahead(kLookAhead);
-  off.set_look_ahead({});
-  on.start(0.0);
-  off.start(0.0);
-  on.run(kNever, 150000, ~0ull);
-  off.run(kNever, 150000, ~0ull);
+  run_on_and_off(on, off, 150000);
   ASSERT_GT(on.epoch(), 5);
-  expect_same_with_look_ahead(on, off, a.state, b.state);
+  expect_same_run(on, off, a.state, b.state);
   EXPECT_TRUE(on.observers.get<VirialTensor>().sum == off.observers.get<VirialTensor>().sum);
 }
 
@@ -112,12 +91,7 @@ TEST(LookAhead, CellBetweenWallsEndsBitIdenticalWithoutIt) {
   World a = packed, b = packed;
   Engine<Smooth<ConstantRestitution>, ObserverSet<Counts>> on(a.geometry, a.state, {{0.93}});
   Engine<Smooth<ConstantRestitution>, ObserverSet<Counts>> off(b.geometry, b.state, {{0.93}});
-  on.set_look_ahead(kLookAhead);
-  off.set_look_ahead({});
-  on.start(0.0);
-  off.start(0.0);
-  on.run(kNever, 100000, ~0ull);
-  off.run(kNever, 100000, ~0ull);
+  run_on_and_off(on, off, 100000);
   ASSERT_GT(on.stats.collisions, 50000u);
-  expect_same_with_look_ahead(on, off, a.state, b.state);
+  expect_same_run(on, off, a.state, b.state);
 }

@@ -4,47 +4,10 @@
 // events and lists by id. The queue breaks ties between equal times by key.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "support.hpp"
 
 using namespace granular;
 using namespace granular::testing;
-
-namespace {
-
-// Every entry of every list, by id, sorted: the lists as sets.
-std::vector<std::pair<int, std::int32_t>> entries(const Neighbourhoods& near, int n) {
-  std::vector<std::pair<int, std::int32_t>> all;
-  for (int i = 0; i < n; ++i)
-    for (const std::int32_t e : near.of(i)) all.emplace_back(i, e);
-  std::sort(all.begin(), all.end());
-  return all;
-}
-
-template <class E>
-void expect_same(const E& a, const E& b, const State& sa, const State& sb) {
-  EXPECT_EQ(a.stats.events, b.stats.events);
-  EXPECT_EQ(a.stats.collisions, b.stats.collisions);
-  EXPECT_EQ(a.now(), b.now());
-  // Exact: the same operations on the same numbers in the same order.
-  EXPECT_TRUE(sa.r == sb.r);
-  EXPECT_TRUE(sa.v == sb.v);
-  EXPECT_TRUE(sa.w == sb.w);
-  EXPECT_TRUE(sa.t == sb.t);
-  EXPECT_TRUE(sa.image == sb.image);
-  EXPECT_EQ(sa.counter, sb.counter);
-  const std::vector<Event> ea = a.events(), eb = b.events();
-  ASSERT_EQ(ea.size(), eb.size());
-  for (std::size_t i = 0; i < ea.size(); ++i) {
-    EXPECT_EQ(ea[i].time, eb[i].time) << i;
-    EXPECT_EQ(ea[i].partner, eb[i].partner) << i;
-    EXPECT_EQ(ea[i].kind, eb[i].kind) << i;
-  }
-  EXPECT_EQ(entries(a.neighbourhoods(), sa.size()), entries(b.neighbourhoods(), sb.size()));
-}
-
-}  // namespace
 
 TEST(StorageOrder, ReorderedRoughGasEndsBitIdenticalToOneInIdOrder) {
   Scene scene = periodic_scene(1500, 0.45, 0.9, {{"friction", 0.3}, {"beta0", 0.4}});
@@ -65,7 +28,7 @@ TEST(StorageOrder, ReorderedRoughGasEndsBitIdenticalToOneInIdOrder) {
     never.rescale(1.5);
   }
   ASSERT_GT(often.stats.events, 20u * 1500u);  // reordered many times
-  expect_same(often, never, a.state, b.state);
+  expect_same_run(often, never, a.state, b.state);
   EXPECT_EQ(often.observers.get<Virial>().sum, never.observers.get<Virial>().sum);
   EXPECT_EQ(often.observers.get<Dissipation>().sum, never.observers.get<Dissipation>().sum);
   EXPECT_TRUE(a.state.last_collision == b.state.last_collision);
@@ -73,14 +36,7 @@ TEST(StorageOrder, ReorderedRoughGasEndsBitIdenticalToOneInIdOrder) {
 
 TEST(StorageOrder, ReorderedShearFlowEndsBitIdenticalToOneInIdOrder) {
   // Lees-Edwards: each epoch's boundary layers relinked from the cells, in storage order.
-  nlohmann::json j = {{"name", "le"},
-                      {"seed", 3},
-                      {"geometry", {{"kind", "lees-edwards"}, {"box", {1.0, 1.0, 1.0}}, {"shear_rate", 2.0}}},
-                      {"grains", {{"count", 1200}, {"solid_fraction", 0.45}}},
-                      {"collision", {{"restitution", 0.9}}},
-                      {"initialise", {{"temperature", 1e-3}}},
-                      {"run", {{"end", {{"t_star", 10}}}}}};
-  const Scene scene = scene_from_json(j, "<test>");
+  const Scene scene = lees_edwards_scene();
   const World packed = packed_world(scene);
   World a = packed, b = packed;
   using Sliding = Engine<Smooth<ConstantRestitution>, ObserverSet<Counts, VirialTensor, Dissipation>, SlidingImages>;
@@ -93,7 +49,7 @@ TEST(StorageOrder, ReorderedShearFlowEndsBitIdenticalToOneInIdOrder) {
   often.run(kNever, 150000, ~0ull);
   never.run(kNever, 150000, ~0ull);
   ASSERT_GT(often.epoch(), 5);
-  expect_same(often, never, a.state, b.state);
+  expect_same_run(often, never, a.state, b.state);
   EXPECT_TRUE(often.observers.get<VirialTensor>().sum == never.observers.get<VirialTensor>().sum);
 }
 
@@ -113,7 +69,7 @@ TEST(StorageOrder, RestoredFromIdOrderedEventsGoesOnAsBefore) {
   resumed.restore(run.now(), near.centres(), near.reaches(), run.events());
   run.run(kNever, 60000, ~0ull);
   resumed.run(kNever, 60000, ~0ull);
-  expect_same(run, resumed, a.state, b.state);
+  expect_same_run(run, resumed, a.state, b.state);
 }
 
 TEST(StorageOrder, EqualTimesGoToTheLowerKey) {

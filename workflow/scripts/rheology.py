@@ -87,10 +87,11 @@ def plot(axes, rows):
         mine = [r for r in rows if r["law"] == law and np.isfinite(r["I"]) and r["I"] > 0 and np.isfinite(r["mu"])]
         ours = fit(mine) if len(mine) >= FIT_LEAST else None
         if ours:
-            I_law = np.logspace(math.log10(min(r["I"] for r in mine)), math.log10(max(r["I"] for r in mine)), 100)
+            lo, hi = min(r["I"] for r in mine), max(r["I"] for r in mine)
+            I_law = np.logspace(math.log10(lo), math.log10(hi), 100)
             ax_mu.plot(I_law, fit_curve(I_law, ours), color="tab:purple", lw=1,
                        ls=["--", "-.", ":", (0, (5, 1, 1, 1, 1, 1))][k % 4],
-                       label=fit_label(f"fit, {law}", ours, max(r["I"] for r in mine)))
+                       label=fit_label(f"fit, {law}", ours, hi))
     for ax in axes:
         ax.set_xscale("log")
         ax.set_xlabel("I (bulk shear rate)")
