@@ -35,7 +35,7 @@ if(GRANULAR_FUZZ)
               ${stage}/src/json_duplicates.cpp ${CMAKE_BINARY_DIR}/engine/stage/schema_text.cpp)
   add_custom_command(
     OUTPUT ${fuzzer}
-    COMMAND ${GRANULAR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+    COMMAND ${GRANULAR_CLANGXX} -std=c++20 -O1 -gline-tables-only -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
             -DJSON_DIAGNOSTICS=1 -DVALIJSON_USE_EXCEPTIONS=1 -I${stage}/include -I${io}/include
             -isystem ${EIGEN3_INCLUDE_DIR} ${sources} -o ${fuzzer}
     DEPENDS ${sources} ${stage}/include/granular/scene.hpp ${stage}/include/granular/scene_limits.hpp
