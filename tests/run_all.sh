@@ -4,15 +4,16 @@
 # ctest (but the label long) run in the background, into BUILD/ctest.log,
 # while pytest of the ci profile, which needs only the programs, runs in
 # front; the two fill each other's idle core. The log is printed when both
-# are done; the exit status is 0 only if both passed. The C++ half runs at a
-# lower priority: pytest's ci workflow keeps both cores while it runs, and its
-# serial tests after it leave one core to the C++ half, which would otherwise
-# end first and leave that core idle.
+# are done; the exit status is 0 only if both passed. The C++ tests' build
+# runs at a lower priority: pytest's ci workflow keeps both cores while it
+# runs, and ctest comes later, beside pytest's serial tests, instead of ending
+# first and leaving a core idle. ctest itself runs at the normal priority (the
+# faults suite kills shear at moments of wall time, which starving it moves).
 #   bash tests/run_all.sh BUILD JOBS PYTHON
 set -u
 build=${1:-build} jobs=${2:-2} python=${3:-/usr/bin/python3}
 log="$build/ctest.log"
-(nice -n 10 cmake --build "$build" -j"$jobs" --target test-programs && nice -n 10 ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE long) >"$log" 2>&1 &
+(nice -n 10 cmake --build "$build" -j"$jobs" --target test-programs && ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE long) >"$log" 2>&1 &
 cpp=$!
 "$python" -m pytest -q tests/workflow
 workflow=$?
