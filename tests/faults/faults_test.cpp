@@ -43,8 +43,8 @@ json killable_scene(int seed = 5) {
 
 fs::path checkpoint_of(const fs::path& out) { return out.string() + ".checkpoint"; }
 
-// Starts bin/shear with stderr to /dev/null; returns its pid.
-pid_t start_shear(const std::vector<std::string>& args) {
+// Starts bin/shear with stderr to `err` (its last words if it stops on its own); returns its pid.
+pid_t start_shear(const std::vector<std::string>& args, const fs::path& err) {
   std::vector<std::string> argv = {kBin + "/shear"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> c;
@@ -52,7 +52,7 @@ pid_t start_shear(const std::vector<std::string>& args) {
   c.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
   EXPECT_EQ(posix_spawn(&pid, c[0], &actions, nullptr, c.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
@@ -86,13 +86,13 @@ TEST_F(Faults, KilledAtRandomMomentsAndResumedEqualsUninterrupted) {
   granular::extremes::Row row("faults: SIGKILL of shear at random moments, then --resume");
   const fs::path folder = dir_ / "killed";
   fs::create_directories(folder);
-  const fs::path out = folder / "run.h5";
+  const fs::path out = folder / "run.h5", err = dir_ / "killed.err";
   std::mt19937_64 rng(2026);  // the moments are random but the same every time
   std::uniform_int_distribution<int> ms(100, 600);
   int kills = 0, resumes_from_checkpoint = 0;
   for (int attempt = 0; attempt < 8; ++attempt) {
     if (fs::exists(checkpoint_of(out))) ++resumes_from_checkpoint;
-    const pid_t pid = start_shear({"--config", scene_, "--in", init_, "--out", out.string(), "--resume"});
+    const pid_t pid = start_shear({"--config", scene_, "--in", init_, "--out", out.string(), "--resume"}, err);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
     kill(pid, SIGKILL);
     int status = 0;
@@ -101,7 +101,7 @@ TEST_F(Faults, KilledAtRandomMomentsAndResumedEqualsUninterrupted) {
       ++kills;
       EXPECT_FALSE(fs::exists(out)) << "a killed run left an output that looks finished";
     } else {
-      EXPECT_EQ(WEXITSTATUS(status), 0);
+      EXPECT_EQ(WEXITSTATUS(status), 0) << "attempt " << attempt << ", stderr:\n" << slurp(err);
       break;  // it finished before the kill
     }
   }
