@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "extremes/extremes.hpp"
@@ -24,8 +25,8 @@ using nlohmann::json;
 
 namespace {
 
-// Several seconds of shear (long enough for eight kills 0.1 to 0.6 s apart
-// on a fast engine), with a checkpoint every 0.1 s.
+// Several seconds of shear (long enough for eight kills 0.1 to 0.6 CPU s
+// apart on a fast engine), with a checkpoint every 0.1 s.
 json killable_scene(int seed = 5) {
   return {{"name", "faults"},
           {"seed", seed},
@@ -57,6 +58,29 @@ pid_t start_shear(const std::vector<std::string>& args, const fs::path& err) {
   EXPECT_EQ(posix_spawn(&pid, c[0], &actions, nullptr, c.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
   return pid;
+}
+
+// CPU milliseconds a child has used (/proc/PID/stat: utime + stime); -1 once it has stopped.
+long cpu_ms(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  const std::string stat((std::istreambuf_iterator<char>(f)), {});
+  const auto name_end = stat.rfind(')');  // the name in parentheses may hold spaces
+  if (name_end == std::string::npos) return -1;
+  std::istringstream fields(stat.substr(name_end + 1));
+  std::string state;
+  long skip = 0, utime = 0, stime = 0;
+  fields >> state;
+  for (int k = 0; k < 10; ++k) fields >> skip;  // ppid to cmajflt
+  fields >> utime >> stime;
+  if (!fields || state == "Z") return -1;
+  return (utime + stime) * 1000 / ::sysconf(_SC_CLK_TCK);
+}
+
+// Waits until the child has run for `ms` of its own CPU time, or has stopped: a moment of
+// its progress, the same on a loaded machine as on an idle one (wall time is not).
+void wait_for_cpu(pid_t pid, int ms) {
+  for (long used = cpu_ms(pid); used >= 0 && used < ms; used = cpu_ms(pid))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 class Faults : public ::testing::Test {
@@ -93,7 +117,7 @@ TEST_F(Faults, KilledAtRandomMomentsAndResumedEqualsUninterrupted) {
   for (int attempt = 0; attempt < 8; ++attempt) {
     if (fs::exists(checkpoint_of(out))) ++resumes_from_checkpoint;
     const pid_t pid = start_shear({"--config", scene_, "--in", init_, "--out", out.string(), "--resume"}, err);
-    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
+    wait_for_cpu(pid, ms(rng));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
