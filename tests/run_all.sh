@@ -7,8 +7,8 @@
 # are done; the exit status is 0 only if both passed. The C++ tests' build
 # runs at a lower priority: pytest's ci workflow keeps both cores while it
 # runs, and ctest comes later, beside pytest's serial tests, instead of ending
-# first and leaving a core idle. ctest itself runs at the normal priority (the
-# faults suite kills shear at moments of wall time, which starving it moves).
+# first and leaving a core idle. ctest itself runs at the normal priority:
+# niced too it gained nothing (docs/PERFORMANCE.md, "make test's build").
 #   bash tests/run_all.sh BUILD JOBS PYTHON
 set -u
 build=${1:-build} jobs=${2:-2} python=${3:-/usr/bin/python3}

@@ -30,25 +30,30 @@ BOUNDS = ([0, 0, 1e-4], [2, 5, 100])  # mu_s, mu_2, I_0
 FIT_LEAST = 8  # points a collision law needs for a fit of its own
 
 
+def fittable(rows):
+    """The points a fit can use: a finite mu and I > 0."""
+    return [r for r in rows if np.isfinite(r["I"]) and r["I"] > 0 and np.isfinite(r["mu"])]
+
+
 def fit(rows):
-    """The law fitted to the points with a finite mu and I > 0: {mu_s, mu_2, I_0}; or, where the points
-    do not saturate (a parameter ends at its bound: over I << I_0 the law is mu_s + (mu_2 - mu_s) I / I_0,
-    and only that slope is resolved), the straight line {mu_s, slope}; None with fewer than 4 points."""
+    """The law fitted to the fittable points: {mu_s, mu_2, I_0}; or, where the points do not saturate
+    (a parameter ends at its bound: over I << I_0 the law is mu_s + (mu_2 - mu_s) I / I_0, and only
+    that slope is resolved), the straight line {mu_s, slope}; None with fewer than FIT_LEAST points."""
     from scipy.optimize import curve_fit
 
+    rows = fittable(rows)
+    if len(rows) < FIT_LEAST:
+        return None
     I = np.array([r["I"] for r in rows])
     mu = np.array([r["mu"] for r in rows])
-    ok = np.isfinite(I) & np.isfinite(mu) & (I > 0)
-    if ok.sum() < 4:
-        return None
     try:
-        p, _ = curve_fit(mu_of_I, I[ok], mu[ok], p0=(0.1, 0.6, 0.3), bounds=BOUNDS)
+        p, _ = curve_fit(mu_of_I, I, mu, p0=(0.1, 0.6, 0.3), bounds=BOUNDS)
     except (RuntimeError, ValueError):
         p = None
     lo, hi = np.array(BOUNDS[0]), np.array(BOUNDS[1])
     if p is not None and np.all((p - lo) > 1e-3 * (hi - lo)) and np.all((hi - p) > 1e-3 * (hi - lo)):
         return dict(zip(("mu_s", "mu_2", "I_0"), p))
-    slope, mu_s = np.polyfit(I[ok], mu[ok], 1)
+    slope, mu_s = np.polyfit(I, mu, 1)
     return {"mu_s": float(mu_s), "slope": float(slope)}
 
 
@@ -84,8 +89,8 @@ def plot(axes, rows):
     ax_phi.axhline(FRICTIONLESS["phi_c"], color="k", ls=":", lw=0.8, label="frictionless phi_c (Peyneau & Roux 2008)")
     # One fit a collision law with enough points (a frictional law's mu(I) is not a frictionless one's).
     for k, law in enumerate(laws):
-        mine = [r for r in rows if r["law"] == law and np.isfinite(r["I"]) and r["I"] > 0 and np.isfinite(r["mu"])]
-        ours = fit(mine) if len(mine) >= FIT_LEAST else None
+        mine = fittable([r for r in rows if r["law"] == law])
+        ours = fit(mine)
         if ours:
             lo, hi = min(r["I"] for r in mine), max(r["I"] for r in mine)
             I_law = np.logspace(math.log10(lo), math.log10(hi), 100)
