@@ -38,7 +38,7 @@ struct Options {
   double skin = kDefaultSkin, growth_rate = 0.02;
   std::uint64_t reorder = kReorderEvents;
   std::optional<LookAhead> look_ahead;  // unset: the engine's default for N
-  std::uint64_t chunk = 0;  // events a run() call in the timed loop (0: one call), as the shear stage's 65536
+  std::uint64_t chunk = 0;  // events a run() call in the timed loop (0: one call); shear's is max(65536, 4 N)
 };
 
 struct Point {
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
                    : std::string("auto, off or three integers OPEN,PARTNERS,FAR");
       });
   app.add_option("--chunk", o.chunk,
-                 "events a run() call in the timed loop, each call writing the state back (0: one call; shear: 65536)");
+                 "events a run() call in the timed loop, each call writing the state back (0: one call; shear: the larger of 65536 and 4 a particle)");
   app.add_flag("--scaling", scale, "the rate at N = 4000 ... 1000000 against N = 4000");
   CLI11_PARSE(app, argc, argv);
   if (look_ahead == "off") o.look_ahead = LookAhead{};

@@ -99,7 +99,9 @@ int run_loop(const StageArgs& args, const Scene& scene, Engine& engine, Recorder
   StallDetector stall(state.grains);
   IdleDetector idle(scene, state.size());
   auto last_checkpoint = std::chrono::steady_clock::now();
-  const std::uint64_t chunk = 1 << 16;
+  // Each run() call writes the state back, N records at random: at least 4 events a particle a
+  // call keep that below 1 % of the time (65536 events a call cost 0.92 of the rate at N = 256000).
+  const std::uint64_t chunk = std::max<std::uint64_t>(1 << 16, 4ull * static_cast<std::uint64_t>(state.size()));
 
   while (true) {
     const double next = recorder.next_time();
