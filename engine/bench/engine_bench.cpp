@@ -212,7 +212,8 @@ int main(int argc, char** argv) {
                    : std::string("auto, off or three integers OPEN,PARTNERS,FAR");
       });
   app.add_option("--chunk", o.chunk,
-                 "events a run() call in the timed loop, each call writing the state back (0: one call; shear: the larger of 65536 and 4 a particle)");
+                 "events a run() call in the timed loop, each call writing the state back (0: one call; shear: the "
+                 "larger of 65536 and 4 a particle)");
   app.add_flag("--scaling", scale, "the rate at N = 4000 ... 1000000 against N = 4000");
   CLI11_PARSE(app, argc, argv);
   if (look_ahead == "off") o.look_ahead = LookAhead{};
