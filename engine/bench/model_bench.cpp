@@ -206,7 +206,7 @@ void bench_observers(int n, double phi, std::uint64_t collisions, int repeats) {
   compress(scene, world);
   thermalise(scene, world);
   const std::string init = (dir / "init.h5").string();
-  write_output(StageArgs{"<bench>", "", init}, scene, "initialise",
+  write_output(StageArgs{.config = "<bench>", .in = "", .out = init}, scene, "initialise",
                [&](const h5::File& f) { write_state_frame(f, scene, world.state, 0.0, 0.0); });
   // Simulated time for about `collisions` collisions (elastic gas: a steady rate).
   const double mft = loop_once(world, Smooth<ConstantRestitution>{{1.0}}, std::nullopt, collisions / 10).mean_free_time;
@@ -237,7 +237,7 @@ void bench_observers(int n, double phi, std::uint64_t collisions, int repeats) {
   for (int k = 0; k < repeats; ++k)
     for (int i = 0; i < kVariants; ++i) {
       const double cpu0 = cpu_now();
-      run_shear(StageArgs{"<bench>", init, out}, scenes[i]);
+      run_shear(StageArgs{.config = "<bench>", .in = init, .out = out}, scenes[i]);
       const double cpu = cpu_now() - cpu0;
       const h5::File f = h5::File::open(out);
       const double c = double(h5::read_attr_int(f, "/statistics/collisions", "total"));

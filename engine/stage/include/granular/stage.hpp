@@ -20,7 +20,7 @@ struct StageSpec {
 struct StageArgs {
   std::string config, in, out;
   bool resume = false;
-  std::string packings;  // empty: none shared
+  std::string packings = {};  // empty: none shared
 };
 
 // Parses the flags, loads the scene, runs `body`, and maps what it throws to
