@@ -83,7 +83,7 @@ endfunction()
 add_subdirectory(fuzz)
 
 set(UNIT_TESTS apart cells collision_rules eta event_queue gap_profile h5_growing h5_strings log_histogram
-    look_ahead neighbourhoods new_observer observers progress storage_order)
+    look_ahead neighbourhoods new_observer observers output_lock progress storage_order)
 granular_listed(${CMAKE_CURRENT_SOURCE_DIR}/unit ${UNIT_TESTS})
 list(TRANSFORM UNIT_TESTS REPLACE "(.+)" "unit/\\1_test.cpp" OUTPUT_VARIABLE UNIT_TESTS_SOURCES)
 granular_test(unit_tests unit ${UNIT_TESTS_SOURCES})

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <malloc.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -110,7 +109,22 @@ OutputLock::OutputLock(const std::string& out, bool wait) : path_(out + ".lock")
     if (fd_ < 0)
       throw OutputError(out + ": --out: cannot create files beside it (" + std::strerror(errno) +
                         "); expected an existing, writable folder");
-    if (::flock(fd_, wait ? LOCK_EX : LOCK_EX | LOCK_NB) != 0) {
+    // A record lock (fcntl), not flock: it belongs to this process, so a check it forks
+    // (check_apart) does not hold it too, and it goes the moment this process dies.
+    struct flock whole {};
+    whole.l_type = F_WRLCK;
+    whole.l_whence = SEEK_SET;  // from the start, length 0: the whole file
+    int locked;
+    while ((locked = ::fcntl(fd_, wait ? F_SETLKW : F_SETLK, &whole)) != 0 && errno == EINTR) {
+    }
+    if (locked != 0 && errno != EACCES && errno != EAGAIN) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      fd_ = -1;
+      throw OutputError(out + ": --out: cannot lock " + path_ + " (" + why +
+                        "); expected a folder whose file system takes locks");
+    }
+    if (locked != 0) {
       char holder[32] = {};
       const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
       ::close(fd_);
@@ -118,7 +132,7 @@ OutputLock::OutputLock(const std::string& out, bool wait) : path_(out + ".lock")
       throw OutputError(out + ": --out: another process (pid " + std::string(holder, n > 0 ? n : 0) +
                         ") is writing it now; expected one writer per output");
     }
-    // The previous holder may have removed the file between our open and flock: lock the one that is there.
+    // The previous holder may have removed the file between our open and lock: lock the one that is there.
     struct stat held {
     }, named{};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
