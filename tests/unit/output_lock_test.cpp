@@ -1,6 +1,7 @@
 // OutputLock: one writer per output, and a writer that dies frees its output
 // at once, even while a check it forked (check_apart) is still running: a
 // stage killed during its input check must not leave a rerun refused.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,6 +53,10 @@ TEST(OutputLock, AWriterKilledDuringItsCheckLeavesNoLock) {
     check_apart(
         [] {
           ::kill(::getppid(), SIGKILL);
+          // Off the test's output, which ctest reads to its end: it would wait for this orphan too.
+          const int null = ::open("/dev/null", O_WRONLY);
+          ::dup2(null, STDOUT_FILENO);
+          ::dup2(null, STDERR_FILENO);
           ::sleep(2);
         },
         "crashed");
