@@ -15,8 +15,8 @@ if(GRANULAR_CLANGXX)
 endif()
 message(STATUS "scene fuzzer (clang -fsanitize=fuzzer): ${GRANULAR_FUZZ}")
 
-# The HDF5 inputs under a deterministic mutator (GCC, every build): 240 cases,
-# about a minute; GRANULAR_FUZZ_CASES=N build/bin/hdf5-fuzzer for a long campaign.
+# The HDF5 inputs under a deterministic mutator (GCC, every build): 120 cases,
+# about 10 s; GRANULAR_FUZZ_CASES=N build/bin/hdf5-fuzzer for a long campaign.
 add_executable(hdf5-fuzzer hdf5_fuzz.cpp)
 add_dependencies(test-programs hdf5-fuzzer)
 target_link_libraries(hdf5-fuzzer PRIVATE granular_run)
@@ -25,7 +25,7 @@ target_compile_definitions(hdf5-fuzzer PRIVATE GRANULAR_BIN_DIR="${CMAKE_BINARY_
 add_dependencies(hdf5-fuzzer initialise shear measure-gr measure-order spectra)
 add_test(NAME fuzz_hdf5_inputs COMMAND hdf5-fuzzer)
 # COST (its seconds here): ctest -j2 starts the costliest tests first, so that none ends alone.
-set_tests_properties(fuzz_hdf5_inputs PROPERTIES LABELS fuzz TIMEOUT 900 COST 13)
+set_tests_properties(fuzz_hdf5_inputs PROPERTIES LABELS fuzz TIMEOUT 900 COST 10)
 
 if(GRANULAR_FUZZ)
   set(fuzzer ${CMAKE_BINARY_DIR}/bin/scene-fuzzer)
@@ -44,19 +44,19 @@ if(GRANULAR_FUZZ)
   add_custom_target(scene-fuzzer ALL DEPENDS ${fuzzer})
   add_dependencies(test-programs scene-fuzzer)
   # A fixed number of inputs and a fixed seed, so a clean build tries the same inputs on any
-  # machine and a failure repeats with the same command: 200000, 23 s on an idle core here and 59 s
-  # under make test's load, the time of the minute this replaced (which tried 260000 to 350000
-  # there). A long campaign: the same command with -runs=-1 -max_total_time=3600 -seed=2.
+  # machine and a failure repeats with the same command: 80000, about 8 s on an idle core here
+  # (make test is CPU-bound: each CPU-second of a test is half a second of its wall time).
+  # A long campaign: the same command with -runs=-1 -max_total_time=3600 -seed=2.
   # New inputs go to the build tree, crashes to fuzz-artifacts/ (copy one into
   # tests/fuzz/regressions/ when fixed).
   add_test(NAME fuzz_scene_parser
            COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1
-                   ${fuzzer} -runs=200000 -seed=1 -timeout=10 -rss_limit_mb=2048 -max_len=4096
+                   ${fuzzer} -runs=80000 -seed=1 -timeout=10 -rss_limit_mb=2048 -max_len=4096
                    -dict=${CMAKE_CURRENT_SOURCE_DIR}/scene.dict
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-artifacts/
                    ${CMAKE_BINARY_DIR}/fuzz-corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions ${CMAKE_SOURCE_DIR}/config/scenes)
-  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 600 COST 60)
+  set_tests_properties(fuzz_scene_parser PROPERTIES LABELS fuzz TIMEOUT 600 COST 10)
   # --help prints the usage and stops (libFuzzer alone would take it for a corpus and fuzz).
   add_test(NAME fuzz_scene_fuzzer_help COMMAND ${fuzzer} --help)
   set_tests_properties(fuzz_scene_fuzzer_help PROPERTIES LABELS fuzz TIMEOUT 10

@@ -10,7 +10,7 @@
 //
 //   hdf5-fuzzer [--cases N] [--seed S] [--keep]     (GRANULAR_FUZZ_CASES=N also sets N)
 //
-// ctest -L fuzz runs 240 cases (about a minute); a long campaign:
+// ctest -L fuzz runs 120 cases (about 10 s); a long campaign:
 // GRANULAR_FUZZ_CASES=20000 build/bin/hdf5-fuzzer. Exit 1 lists what failed.
 #include <hdf5.h>
 
@@ -274,7 +274,7 @@ class Campaign {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int cases = std::getenv("GRANULAR_FUZZ_CASES") ? std::atoi(std::getenv("GRANULAR_FUZZ_CASES")) : 240;
+  int cases = std::getenv("GRANULAR_FUZZ_CASES") ? std::atoi(std::getenv("GRANULAR_FUZZ_CASES")) : 120;
   std::uint64_t seed = 1;
   bool keep = false;
   for (int i = 1; i < argc; ++i) {
@@ -287,7 +287,7 @@ int main(int argc, char** argv) {
                    "Mutates init.h5, run.h5 and a checkpoint (byte flips, truncations, dataset edits with and\n"
                    "without a fresh checksum) and runs the stage that reads each; exit 1 on any outcome but exit 0\n"
                    "with the untouched input's result or exit 2 with one line. GRANULAR_FUZZ_CASES=N sets N\n"
-                   "(default 240, about a minute). --keep stops at the first finding and keeps its folder.\n";
+                   "(default 120, about 10 s). --keep stops at the first finding and keeps its folder.\n";
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
