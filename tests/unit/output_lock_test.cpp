@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <memory>
 #include <string>
 
 #include "granular/apart.hpp"
@@ -22,8 +24,9 @@ using granular::OutputLock;
 // A second process, as two stages given the same --out (the lock is a process's: one process's
 // two locks would not exclude each other).
 TEST(OutputLock, ASecondWriterIsRefused) {
-  const auto out = (granular::testing::scratch("lock-second") / "run.h5").string();
-  const OutputLock first(out);
+  const auto dir = granular::testing::scratch("lock-second");
+  const auto out = (dir / "run.h5").string();
+  auto first = std::make_unique<OutputLock>(out);
   const pid_t second = ::fork();
   ASSERT_GE(second, 0);
   if (second == 0) {
@@ -40,10 +43,13 @@ TEST(OutputLock, ASecondWriterIsRefused) {
   ASSERT_EQ(::waitpid(second, &status, 0), second);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "1: refused without the holder's pid; 2: not refused";
+  first.reset();
+  std::filesystem::remove_all(dir);
 }
 
 TEST(OutputLock, AWriterKilledDuringItsCheckLeavesNoLock) {
-  const auto out = (granular::testing::scratch("lock-killed") / "run.h5").string();
+  const auto dir = granular::testing::scratch("lock-killed");
+  const auto out = (dir / "run.h5").string();
   const pid_t writer = ::fork();
   ASSERT_GE(writer, 0);
   if (writer == 0) {
@@ -68,6 +74,7 @@ TEST(OutputLock, AWriterKilledDuringItsCheckLeavesNoLock) {
   try {
     const OutputLock again(out);
   } catch (const OutputError& e) {
-    FAIL() << "the killed writer's check still holds the output: " << e.what();
+    ADD_FAILURE() << "the killed writer's check still holds the output: " << e.what();
   }
+  std::filesystem::remove_all(dir);
 }
