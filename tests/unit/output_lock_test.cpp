@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <memory>
 #include <string>
 
 #include "granular/apart.hpp"
@@ -26,7 +25,7 @@ using granular::OutputLock;
 TEST(OutputLock, ASecondWriterIsRefused) {
   const auto dir = granular::testing::scratch("lock-second");
   const auto out = (dir / "run.h5").string();
-  auto first = std::make_unique<OutputLock>(out);
+  const OutputLock first(out);
   const pid_t second = ::fork();
   ASSERT_GE(second, 0);
   if (second == 0) {
@@ -43,7 +42,6 @@ TEST(OutputLock, ASecondWriterIsRefused) {
   ASSERT_EQ(::waitpid(second, &status, 0), second);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "1: refused without the holder's pid; 2: not refused";
-  first.reset();
   std::filesystem::remove_all(dir);
 }
 

@@ -117,18 +117,15 @@ OutputLock::OutputLock(const std::string& out, bool wait) : path_(out + ".lock")
     int locked;
     while ((locked = ::fcntl(fd_, wait ? F_SETLKW : F_SETLK, &whole)) != 0 && errno == EINTR) {
     }
-    if (locked != 0 && errno != EACCES && errno != EAGAIN) {
-      const std::string why = std::strerror(errno);
-      ::close(fd_);
-      fd_ = -1;
-      throw OutputError(out + ": --out: cannot lock " + path_ + " (" + why +
-                        "); expected a folder whose file system takes locks");
-    }
     if (locked != 0) {
+      const int error = errno;
       char holder[32] = {};
       const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
       ::close(fd_);
       fd_ = -1;
+      if (error != EACCES && error != EAGAIN)
+        throw OutputError(out + ": --out: cannot lock " + path_ + " (" + std::strerror(error) +
+                          "); expected a folder whose file system takes locks");
       throw OutputError(out + ": --out: another process (pid " + std::string(holder, n > 0 ? n : 0) +
                         ") is writing it now; expected one writer per output");
     }

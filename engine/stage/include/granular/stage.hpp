@@ -35,8 +35,9 @@ h5::File open_input(const std::string& path, const std::string& stage);
 // runs, so that two programs given the same --out cannot clobber each other
 // (the second is refused at once). A record lock of this process (fcntl): a
 // check it forks does not inherit it, so a stage killed during one frees its
-// output at once; two locks of one process do not exclude each other. Creating the lock also shows early
-// that the output folder is there and writable. The file goes when the lock does.
+// output at once; two locks of one process do not exclude each other.
+// Creating the lock also shows early that the output folder is there and
+// writable. The file goes when the lock does.
 // With `wait`, the second waits for the first instead (a shared packing, packing_store.hpp).
 class OutputLock {
  public:
